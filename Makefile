@@ -1,0 +1,42 @@
+# The project's commands. Each target creates .venv from requirements.txt when it is missing.
+#   make run    the main job (the default landing; until it exists, the DT engine demonstration)
+#   make test   the whole test suite (lint, types, pure tests, then the ROS tier)
+#   make bench  the benchmarks; the last line printed is one JSON object of figures
+PYTHON ?= python3
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+# ROS traffic stays on this machine, on a domain of the run's own (a user may override both).
+export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
+export ROS_DOMAIN_ID ?= $(shell echo $$(( $$$$ % 90 + 5 )))
+export PYTHONDONTWRITEBYTECODE ?=
+
+.PHONY: run test test-fast lint bench venv clean
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt setup.py
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	@touch $(STAMP)
+
+run: $(STAMP)
+	$(VENV)/bin/dt_demo
+
+lint: $(STAMP)
+	$(PY) -m ruff check airship_dt_control airship_sim test bench
+	$(PY) -m mypy
+
+test: $(STAMP)
+	$(PY) -m pytest -q test
+
+test-fast: $(STAMP)
+	$(PY) -m pytest -q test -m "not ros and not slow"
+
+bench: $(STAMP)
+	$(PY) -m bench
+
+clean:
+	rm -rf $(VENV) build *.egg-info .mypy_cache .ruff_cache .pytest_cache

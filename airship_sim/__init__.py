@@ -1,0 +1,1 @@
+"""Longitudinal Zeppelin NT-class airship model, environment and simulation (no ROS)."""

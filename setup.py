@@ -1,0 +1,33 @@
+"""ament_python package airship_dt_control: ships airship_dt_control and airship_sim."""
+
+from glob import glob
+
+from setuptools import find_packages, setup
+
+PACKAGE = "airship_dt_control"
+
+setup(
+    name=PACKAGE,
+    version="0.1.0",
+    packages=find_packages(include=["airship_dt_control", "airship_dt_control.*",
+                                    "airship_sim", "airship_sim.*"]),
+    package_data={"airship_dt_control": ["py.typed"], "airship_sim": ["py.typed"]},
+    data_files=[
+        ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
+        (f"share/{PACKAGE}", ["package.xml"]),
+        (f"share/{PACKAGE}/launch", glob("launch/*.py")),
+        (f"share/{PACKAGE}/msg_configs", glob("msg_configs/*.yaml")),
+    ],
+    install_requires=["setuptools"],
+    zip_safe=False,
+    maintainer="airship_dt_control maintainers",
+    maintainer_email="maintainers@airship-dt.invalid",
+    description="DT (automatic Taylor series) simulation and landing control of an airship",
+    license="Apache-2.0",
+    python_requires=">=3.10",
+    entry_points={
+        "console_scripts": [
+            "dt_demo = airship_dt_control.demo:main",
+        ],
+    },
+)
