@@ -29,11 +29,27 @@ from .expr import (
     tanh,
     where,
 )
+from .integrator import (
+    EventHit,
+    Outcome,
+    Propagation,
+    Sensitivity,
+    TaylorIntegrator,
+    propagate_batch,
+    taylor_order,
+)
 from .model import Event, Model, Vars
 
 __all__ = [
     "DTError",
     "Event",
+    "EventHit",
+    "Outcome",
+    "Propagation",
+    "Sensitivity",
+    "TaylorIntegrator",
+    "propagate_batch",
+    "taylor_order",
     "Expr",
     "Model",
     "ModelDefinitionError",

@@ -157,6 +157,7 @@ class Model:
     events: Sequence[Event] = ()
     name: str = "model"
     _traced: TracedModel | None = field(default=None, init=False, repr=False)
+    _kernel: Any = field(default=None, init=False, repr=False)
 
     def __post_init__(self) -> None:
         self.state_names = tuple(self.state_names)
@@ -188,6 +189,17 @@ class Model:
     @property
     def n_costs(self) -> int:
         return len(self.trace().cost_nodes)
+
+    def kernel(self) -> Any:
+        """The compiled kernel of this model (built once, then from the disk cache)."""
+        if self._kernel is None:
+            from .codegen import build_kernel
+
+            self.trace()
+            self._kernel = build_kernel(
+                self.trace(), tuple(e.direction for e in self.events),
+                tuple(e.terminal for e in self.events))
+        return self._kernel
 
     # -- float evaluation ------------------------------------------------------
     def _vars(self, x: Any, u: Any, p: Any) -> tuple[Vars, Vars, Vars]:

@@ -1,0 +1,515 @@
+"""The compiled Taylor-step driver, written once for every model.
+
+This file is both a module (so that it is linted and read like any other) and
+the template of each model's kernel: :mod:`.codegen` writes a new module made
+of this file's text followed by the model's generated recurrence
+(``_jet``, ``_init_consts``) and layout constants, which replace the stubs
+below before numba compiles anything. The kernel module is cached on disk,
+numba's compiled code beside it.
+
+One step (``_step``):
+
+1. the spectra of all nodes are computed order by order (eq. 9 of the
+   paper, ``X(k+1) = F(k) / (k+1)`` at unit scale);
+2. the step h comes from the Jorba-Zou rule (adaptive mode) or is given
+   (fixed mode, as the paper's segments);
+3. the step is shortened to the first zero of any switching condition
+   (x|x|, where) and of any terminal event, located on the polynomial;
+4. the new state is the spectrum summed at h (eq. 11), by Horner's rule;
+   forward-mode derivatives (``d``) are summed the same way, with h frozen.
+
+Outcome codes (see :class:`~.integrator.Outcome`): 0 a step done,
+1 time limit reached, 2 step limit, 3 non-finite state, 4 terminal event.
+"""
+
+# ruff: noqa: ANN001, ANN201, ANN202, F403, F405
+# mypy: ignore-errors
+
+import math
+
+import numpy as np
+from numba import njit
+
+from airship_dt_control.dt._recurrences import *  # the generated _jet calls these
+
+# --- layout: replaced by the generated part of each kernel module ------------------------
+N_ROWS = 1          # rows of the coefficient array (graph nodes + hidden + quadratures)
+NX = 1              # integrated states (model states + quadratures)
+NX_CTRL = 1         # states that take part in step-size control
+TIME_ROW = 0
+STATE_ROWS = np.zeros(1, dtype=np.int64)
+PARAM_ROWS = np.zeros(0, dtype=np.int64)
+NSW = 0             # switches (sgnsq, where)
+SW_ROWS = np.zeros(0, dtype=np.int64)     # rows of their conditions
+NEV = 0
+EV_ROWS = np.zeros(0, dtype=np.int64)
+EV_DIR = np.zeros(0, dtype=np.int64)
+EV_TERM = np.zeros(0, dtype=np.int64)
+KMAX_EXTRA = 0      # 1 when events or switches need the last order of every node
+
+
+@njit(cache=True)
+def _jet(c, d, nd, order, sw, lock):  # pragma: no cover - replaced in kernels
+    raise RuntimeError("the driver template is not a kernel")
+
+
+@njit(cache=True)
+def _init_consts(c, d, nd):  # pragma: no cover - replaced in kernels
+    raise RuntimeError("the driver template is not a kernel")
+
+
+# --- polynomial helpers -----------------------------------------------------------------
+
+@njit(cache=True)
+def _poly(c, row, order, tau):
+    """sum_k c[row, k] tau^k by Horner's rule."""
+    s = c[row, order]
+    for k in range(order - 1, -1, -1):
+        s = s * tau + c[row, k]
+    return s
+
+
+@njit(cache=True)
+def _dpoly(c, row, order, tau):
+    """Time derivative of the series of ``row`` at tau."""
+    s = order * c[row, order]
+    for k in range(order - 1, 0, -1):
+        s = s * tau + k * c[row, k]
+    return s
+
+
+@njit(cache=True)
+def _refine_root(c, row, order, lo, hi, sgn_lo):
+    """The zero of the series of ``row`` in [lo, hi], where its sign at lo is
+    sgn_lo and the opposite at hi: safeguarded Newton with bisection, to the
+    last bit. Returns the bracket's end on the sgn_lo side (so the state there
+    is still on the old branch) and the best estimate of the zero."""
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            break
+        v = _poly(c, row, order, mid)
+        dv = _dpoly(c, row, order, mid)
+        # Newton from the midpoint, kept inside the bracket
+        if dv != 0.0:
+            nt = mid - v / dv
+            if lo < nt < hi:
+                vn = _poly(c, row, order, nt)
+                if vn * sgn_lo > 0.0:
+                    lo = nt
+                elif vn * sgn_lo < 0.0:
+                    hi = nt
+                else:
+                    return nt, nt
+        if v * sgn_lo > 0.0:
+            if mid > lo:
+                lo = mid
+        elif v * sgn_lo < 0.0:
+            if mid < hi:
+                hi = mid
+        else:
+            return mid, mid
+    vlo = abs(_poly(c, row, order, lo))
+    vhi = abs(_poly(c, row, order, hi))
+    return lo, (lo if vlo <= vhi else hi)
+
+
+N_SAMPLES = 8  # samples of an event polynomial per step, to bracket its zeros
+
+
+@njit(cache=True)
+def _first_crossing(c, row, order, h, sgn0, direction):
+    """First tau in (0, h] where the series of ``row`` leaves the sign sgn0
+    (crossing in ``direction``: +1 up, -1 down, 0 either). Returns
+    (found, tau_on_old_side, tau_best)."""
+    prev_tau = 0.0
+    for m in range(1, N_SAMPLES + 1):
+        tau = h * m / N_SAMPLES
+        v = _poly(c, row, order, tau)
+        if v * sgn0 < 0.0:
+            up = sgn0 < 0.0
+            if direction == 0 or (direction > 0 and up) or (direction < 0 and not up):
+                lo, best = _refine_root(c, row, order, prev_tau, tau, sgn0)
+                return True, lo, best
+            return False, 0.0, 0.0
+        prev_tau = tau
+    return False, 0.0, 0.0
+
+
+@njit(cache=True)
+def _sign(v):
+    if v > 0.0:
+        return 1.0
+    if v < 0.0:
+        return -1.0
+    return 0.0
+
+
+# --- one step ------------------------------------------------------------------------------
+
+@njit(cache=True)
+def _jorba_zou(c, order):
+    """Step size of the Jorba-Zou rule: rho_m / e^2 * exp(-0.7 / (p - 1)),
+    rho_m = min over k in {p-1, p} of (max(1, |x|_inf) / |c_k|_inf)^(1/k)."""
+    xmax = 0.0
+    for s in range(NX_CTRL):
+        v = abs(c[STATE_ROWS[s], 0])
+        if v > xmax:
+            xmax = v
+    scale = xmax if xmax > 1.0 else 1.0
+    rho = math.inf
+    for k in (order - 1, order):
+        cm = 0.0
+        for s in range(NX_CTRL):
+            v = abs(c[STATE_ROWS[s], k])
+            if v > cm:
+                cm = v
+        if cm > 0.0:
+            r = (scale / cm) ** (1.0 / k)
+            if r < rho:
+                rho = r
+    return rho / (math.e * math.e) * math.exp(-0.7 / (order - 1))
+
+
+@njit(cache=True)
+def _load_state(c, d, nd, x, xd, t):
+    for s in range(NX):
+        r = STATE_ROWS[s]
+        c[r, 0] = x[s]
+        for m in range(nd):
+            d[r, 0, m] = xd[s, m]
+    c[TIME_ROW, 0] = t
+    c[TIME_ROW, 1] = 1.0
+
+
+@njit(cache=True)
+def _init_call(c, d, nd, params, dparams):
+    """Once per call: clear the spectra, load the parameters, compute every
+    node that is constant over the call (literals, parameters and functions
+    of them only) at order 0."""
+    c[:, :] = 0.0
+    if nd > 0:
+        d[:, :, :] = 0.0
+    for j in range(PARAM_ROWS.shape[0]):
+        r = PARAM_ROWS[j]
+        c[r, 0] = params[j]
+        for m in range(nd):
+            d[r, 0, m] = dparams[j, m]
+    _init_consts(c, d, nd)
+
+
+@njit(cache=True)
+def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_sgn,
+          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt):
+    """One Taylor step from (t, x). Updates x, xd, sw, lock, ev_last in place;
+    records non-terminal events. Returns (code, h, terminal_event_index, n_ev)."""
+    # 1. spectra; a switch locked at the previous step's end keeps its branch
+    for attempt in range(2):
+        _load_state(c, d, nd, x, xd, t)
+        _jet(c, d, nd, order, sw, lock)
+        # 2. step size
+        if h_fixed > 0.0:
+            h = h_fixed
+        else:
+            h = _jorba_zou(c, order)
+        if not (h > 0.0) or math.isnan(h):
+            return 3, 0.0, -1, n_ev
+        last = False
+        if t + h >= t_end:
+            h = t_end - t
+            last = True
+        # a switch whose branch was set at the last step's end by a zero that
+        # proves to be a touch (the condition goes straight back): undo it
+        retry = False
+        for j in range(NSW):
+            if lock[j]:
+                v1 = _poly(c, SW_ROWS[j], order, h / N_SAMPLES * 1e-3)
+                if v1 * sw[j] < 0.0:
+                    sw[j] = -sw[j]
+                    retry = True
+        if not retry:
+            break
+    # 3. zeros of switching conditions: the step never crosses a kink
+    h_new = h
+    sw_hit = -1
+    for j in range(NSW):
+        found, lo, best = _first_crossing(c, SW_ROWS[j], order, h, sw[j], 0)
+        if found and lo < h_new and lo > 0.0:
+            h_new = lo
+            sw_hit = j
+    # terminal events
+    ev_hit = -1
+    tau_ev = 0.0
+    for e in range(NEV):
+        r = EV_ROWS[e]
+        g0 = c[r, 0]
+        s0 = _sign(g0)
+        if ev_last[e] or s0 == 0.0:
+            s0 = _sign(_poly(c, r, order, h / N_SAMPLES * 1e-3))
+        ev_sgn[e] = s0
+        if EV_TERM[e] and s0 != 0.0:
+            found, lo, best = _first_crossing(c, r, order, h_new, s0, EV_DIR[e])
+            if found and best <= h_new:
+                if ev_hit < 0 or best < tau_ev:
+                    ev_hit = e
+                    tau_ev = best
+    if ev_hit >= 0:
+        h_new = tau_ev
+        sw_hit = -1
+        last = False
+    elif sw_hit >= 0:
+        last = False
+    # non-terminal events inside the accepted step
+    for e in range(NEV):
+        ev_last[e] = 0
+        if EV_TERM[e] or ev_sgn[e] == 0.0:
+            continue
+        r = EV_ROWS[e]
+        found, lo, best = _first_crossing(c, r, order, h_new, ev_sgn[e], EV_DIR[e])
+        if found:
+            if n_ev < ev_buf_idx.shape[0]:
+                ev_buf_idx[n_ev] = e
+                ev_buf_t[n_ev] = t + best
+            n_ev += 1
+            if best >= h_new * (1.0 - 1e-12):
+                ev_last[e] = 1
+    # 4. the state at the step's end, eq. (11)
+    for s in range(NX):
+        r = STATE_ROWS[s]
+        for k in range(order + 1):
+            tc[s, k] = c[r, k]
+        v = _poly(c, r, order, h_new)
+        if not math.isfinite(v):
+            return 3, h_new, -1, n_ev
+    for s in range(NX):
+        x[s] = _poly(c, STATE_ROWS[s], order, h_new)
+    if nd > 0:
+        for s in range(NX):
+            r = STATE_ROWS[s]
+            for m in range(nd):
+                acc = d[r, order, m]
+                for k in range(order - 1, -1, -1):
+                    acc = acc * h_new + d[r, k, m]
+                xd[s, m] = acc
+                for k in range(order + 1):
+                    tcd[s, k, m] = d[r, k, m]
+        if ev_hit >= 0:
+            # the event time moves with the parameters: d tau = -dg / g'
+            r = EV_ROWS[ev_hit]
+            gdot = _dpoly(c, r, order, h_new)
+            for m in range(nd):
+                acc = d[r, order, m]
+                for k in range(order - 1, -1, -1):
+                    acc = acc * h_new + d[r, k, m]
+                dtau = -acc / gdot if gdot != 0.0 else 0.0
+                ev_dt[m] = dtau
+                for s in range(NX):
+                    xd[s, m] += _dpoly(c, STATE_ROWS[s], order, h_new) * dtau
+    for j in range(NSW):
+        lock[j] = 0
+    if sw_hit >= 0:
+        sw[sw_hit] = -sw[sw_hit]
+        lock[sw_hit] = 1
+    if ev_hit >= 0:
+        ev_last[ev_hit] = 1
+        return 4, h_new, ev_hit, n_ev
+    if last:
+        return 1, h_new, -1, n_ev
+    return 0, h_new, -1, n_ev
+
+
+@njit(cache=True)
+def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, params, dparams,
+               sw, lock, ev_last, ev_buf_idx, ev_buf_t, grid, grid_out, grid_dout, info, finfo,
+               tc, tcd, ev_dt, single_step):
+    """Propagate from t0 to t_end (or one step if single_step). Dense output
+    at the sorted times ``grid`` (each in [t0, t_end]) goes to grid_out.
+
+    info: [outcome, n_steps, terminal event index, n_events recorded, grid filled]
+    finfo: [t, h_min, h_max, t of the last step's start, last h]
+    """
+    _init_call(c, d, nd, params, dparams)
+    ev_sgn = np.zeros(max(NEV, 1))
+    t = t0
+    n_steps = 0
+    n_ev = 0
+    gi = 0
+    ng = grid.shape[0]
+    h_min = math.inf
+    h_max = 0.0
+    outcome = 0
+    ev_hit = -1
+    t_last = t0
+    h_last = 0.0
+    while gi < ng and grid[gi] <= t:
+        for s in range(NX):
+            grid_out[gi, s] = x[s]
+            for m in range(nd):
+                grid_dout[gi, s, m] = xd[s, m]
+        gi += 1
+    while True:
+        if t >= t_end:
+            outcome = 1
+            break
+        if n_steps >= max_steps:
+            outcome = 2
+            break
+        code, h, ev_hit, n_ev = _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw,
+                                      lock, ev_last, ev_sgn, ev_buf_idx, ev_buf_t, n_ev,
+                                      tc, tcd, ev_dt)
+        if code == 3:
+            outcome = 3
+            break
+        n_steps += 1
+        t_last = t
+        h_last = h
+        t_new = t_end if code == 1 else t + h
+        if code != 4:
+            if h < h_min:
+                h_min = h
+            if h > h_max:
+                h_max = h
+        while gi < ng and grid[gi] <= t_new:
+            tau = grid[gi] - t
+            for s in range(NX):
+                acc = tc[s, order]
+                for k in range(order - 1, -1, -1):
+                    acc = acc * tau + tc[s, k]
+                grid_out[gi, s] = acc
+                for m in range(nd):
+                    a2 = tcd[s, order, m]
+                    for k in range(order - 1, -1, -1):
+                        a2 = a2 * tau + tcd[s, k, m]
+                    grid_dout[gi, s, m] = a2
+            gi += 1
+        t = t_new
+        if code == 4:
+            outcome = 4
+            break
+        if code == 1:
+            outcome = 1
+            break
+        if single_step:
+            outcome = 0
+            break
+    info[0] = outcome
+    info[1] = n_steps
+    info[2] = ev_hit
+    info[3] = n_ev
+    info[4] = gi
+    finfo[0] = t
+    finfo[1] = h_min
+    finfo[2] = h_max
+    finfo[3] = t_last
+    finfo[4] = h_last
+
+
+@njit(cache=True)
+def _propagate_batch(x_all, p_all, t0, t_end, tol, h_fixed, order, max_steps, sw0, out_info,
+                     out_t):
+    """Propagate many trajectories (rows of x_all, parameters rows of p_all)
+    from t0 to t_end; x_all is overwritten by the final states."""
+    n = x_all.shape[0]
+    c = np.zeros((N_ROWS, order + 1))
+    d = np.zeros((1, 1, 1))
+    xd = np.zeros((NX, 1))
+    dparams = np.zeros((max(PARAM_ROWS.shape[0], 1), 1))
+    sw = np.ones(max(NSW, 1))
+    lock = np.zeros(max(NSW, 1), dtype=np.int64)
+    ev_last = np.zeros(max(NEV, 1), dtype=np.int64)
+    ev_bi = np.zeros(1, dtype=np.int64)
+    ev_bt = np.zeros(1)
+    grid = np.zeros(0)
+    gout = np.zeros((0, NX))
+    gdout = np.zeros((0, NX, 1))
+    info = np.zeros(5, dtype=np.int64)
+    finfo = np.zeros(5)
+    tc = np.zeros((NX, order + 1))
+    tcd = np.zeros((NX, order + 1, 1))
+    ev_dt = np.zeros(1)
+    x = np.zeros(NX)
+    for i in range(n):
+        for s in range(NX):
+            x[s] = x_all[i, s]
+        for j in range(NSW):
+            sw[j] = sw0[j]
+            lock[j] = 0
+        for e in range(NEV):
+            ev_last[e] = 0
+        _propagate(c, d, 0, x, xd, t0, t_end, tol, h_fixed, order, max_steps, p_all[i],
+                   dparams, sw, lock, ev_last, ev_bi, ev_bt, grid, gout, gdout, info, finfo,
+                   tc, tcd, ev_dt, False)
+        for s in range(NX):
+            x_all[i, s] = x[s]
+        out_info[i, 0] = info[0]
+        out_info[i, 1] = info[1]
+        out_info[i, 2] = info[2]
+        out_t[i] = finfo[0]
+
+
+@njit(cache=True)
+def _rhs_float(x, t, params, out):
+    """f(t, x, p) on floats through the same graph (order 0 of the spectra):
+    the compiled right-hand side used by the fixed-step RK4 comparator."""
+    c = np.zeros((N_ROWS, 2))
+    d = np.zeros((1, 1, 1))
+    dparams = np.zeros((max(PARAM_ROWS.shape[0], 1), 1))
+    _init_call(c, d, 0, params, dparams)
+    sw = np.ones(max(NSW, 1))
+    lock = np.zeros(max(NSW, 1), dtype=np.int64)
+    _load_state(c, d, 0, x, np.zeros((NX, 1)), t)
+    _jet(c, d, 0, 1, sw, lock)
+    for s in range(NX):
+        out[s] = c[STATE_ROWS[s], 1]
+
+
+@njit(cache=True)
+def _rk4_propagate(x, t0, t_end, h, params):
+    """Classical fixed-step RK4 (as in the paper's comparison) on the compiled
+    right-hand side of the same model; the last step is shortened to t_end."""
+    n = NX
+    c = np.zeros((N_ROWS, 2))
+    d = np.zeros((1, 1, 1))
+    xd = np.zeros((NX, 1))
+    dparams = np.zeros((max(PARAM_ROWS.shape[0], 1), 1))
+    _init_call(c, d, 0, params, dparams)
+    sw = np.ones(max(NSW, 1))
+    lock = np.zeros(max(NSW, 1), dtype=np.int64)
+    k1 = np.zeros(n)
+    k2 = np.zeros(n)
+    k3 = np.zeros(n)
+    k4 = np.zeros(n)
+    xt = np.zeros(n)
+    t = t0
+    steps = 0
+    while t < t_end:
+        hh = h if t + h < t_end else t_end - t
+        for stage in range(4):
+            if stage == 0:
+                for s in range(n):
+                    xt[s] = x[s]
+                ts = t
+            elif stage == 1:
+                for s in range(n):
+                    xt[s] = x[s] + 0.5 * hh * k1[s]
+                ts = t + 0.5 * hh
+            elif stage == 2:
+                for s in range(n):
+                    xt[s] = x[s] + 0.5 * hh * k2[s]
+                ts = t + 0.5 * hh
+            else:
+                for s in range(n):
+                    xt[s] = x[s] + hh * k3[s]
+                ts = t + hh
+            _load_state(c, d, 0, xt, xd, ts)
+            for j in range(NSW):
+                lock[j] = 0
+            _jet(c, d, 0, 1, sw, lock)
+            kk = k1 if stage == 0 else (k2 if stage == 1 else (k3 if stage == 2 else k4))
+            for s in range(n):
+                kk[s] = c[STATE_ROWS[s], 1]
+        for s in range(n):
+            x[s] += hh / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s])
+        t = t + hh if t + h < t_end else t_end
+        steps += 1
+    return steps

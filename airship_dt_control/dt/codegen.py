@@ -1,0 +1,281 @@
+"""Compile a traced model into a numba kernel: the spectral model (eq. 9).
+
+The traced graph (:class:`~.model.TracedModel`) is laid out as rows of a
+coefficient array, one per node plus hidden partner rows (the cosine of a
+sine, 1 + w^2 of a tangent, x^2 + y^2 of an arc tangent) and the quadrature
+rows of running costs. The generator writes two functions:
+
+``_init_consts``
+    once per call: every node constant over the call (literals, parameters
+    and functions of them only: the mass matrix inverse of a segment, say)
+    at order 0, with its derivatives;
+``_jet``
+    every step: the time-varying nodes order by order, each by its
+    recurrence in :mod:`._recurrences`, and ``X(k+1) = F(k) / (k+1)``.
+
+The kernel module is the text of :mod:`._driver` followed by these functions
+and the layout constants. It is written under the kernel cache directory
+with a name that hashes its whole text (so a change of the model, of the
+driver or of the recurrences gives a new module), and numba caches its
+compiled code beside it: a second process loads it without recompiling.
+The directory is ``$AIRSHIP_DT_CACHE_DIR`` or ``~/.cache/airship_dt_control``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import math
+import os
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+
+import numba
+
+from .model import TracedModel
+
+__all__ = ["Kernel", "build_kernel", "kernel_cache_dir"]
+
+_HERE = Path(__file__).resolve().parent
+_LOADED: dict[str, ModuleType] = {}
+
+
+def kernel_cache_dir() -> Path:
+    """Where kernel modules and numba's compiled code are kept."""
+    env = os.environ.get("AIRSHIP_DT_CACHE_DIR")
+    base = Path(env) if env else Path.home() / ".cache" / "airship_dt_control"
+    return base / "kernels"
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """A compiled model: the kernel module and its layout."""
+
+    module: ModuleType
+    path: Path
+    n_rows: int
+    n_states: int       # model states
+    n_quadratures: int  # running-cost integrals
+    n_params: int       # inputs + parameters
+    n_switches: int
+    n_events: int
+    from_cache: bool
+
+    @property
+    def n_integrated(self) -> int:
+        return self.n_states + self.n_quadratures
+
+
+def _lit(v: float) -> str:
+    if math.isnan(v):
+        return "math.nan"
+    if math.isinf(v):
+        return "math.inf" if v > 0 else "-math.inf"
+    return repr(float(v))
+
+
+def _generate(tm: TracedModel) -> tuple[str, int, int]:
+    """Source of the model-specific part of a kernel; (source, n_rows, n_switches)."""
+    g = tm.graph
+    n = len(g)
+    rows = n
+    # sin/cos pairs: one row each, computed together
+    partner: dict[int, int] = {}
+    by_arg: dict[tuple[str, int], int] = {}
+    for i, op in enumerate(g.op):
+        if op in ("sin", "cos"):
+            by_arg[(op, g.args[i][0])] = i
+    for i, op in enumerate(g.op):
+        if op in ("sin", "cos") and i not in partner:
+            other = "cos" if op == "sin" else "sin"
+            j = by_arg.get((other, g.args[i][0]))
+            if j is None:
+                j = rows
+                rows += 1
+            partner[i] = j
+            partner[j] = i
+    hidden: dict[int, int] = {}
+    for i, op in enumerate(g.op):
+        if op in ("tan", "tanh", "atan", "atan2"):
+            hidden[i] = rows
+            rows += 1
+    quad_rows = list(range(rows, rows + len(tm.cost_nodes)))
+    rows += len(tm.cost_nodes)
+
+    switch_index = {node: j for j, node in enumerate(tm.switch_nodes)}
+    sw_cond_rows = [g.args[node][0] for node in tm.switch_nodes]
+
+    init_lines: list[str] = []
+    jet_lines: list[str] = []
+    done_pairs: set[int] = set()
+
+    def emit(level0: bool, primal: str, dual: str, pre: str | None = None) -> None:
+        kk = "0" if level0 else "k"
+        out = init_lines if level0 else jet_lines
+        ind = "    " if level0 else "        "
+        if pre is not None:
+            out.append(ind + pre)
+        out.append(ind + primal.replace("@K", kk))
+        out.append(ind + "if nd > 0:")
+        out.append(ind + "    " + dual.replace("@K", kk))
+
+    for i, op in enumerate(g.op):
+        lv0 = g.level[i] == 0
+        a = g.args[i]
+        if op in ("time", "state", "param"):
+            continue
+        if op == "const":
+            init_lines.append(f"    c[{i}, 0] = {_lit(g.value[i])}")
+            continue
+        if op in ("add", "sub"):
+            emit(lv0, f"{op}(c, {i}, {a[0]}, {a[1]}, @K)", f"{op}_d(c, d, nd, {i}, {a[0]}, {a[1]}, @K)")
+        elif op == "neg":
+            emit(lv0, f"neg(c, {i}, {a[0]}, @K)", f"neg_d(c, d, nd, {i}, {a[0]}, @K)")
+        elif op == "mul":
+            x, y = a
+            if not lv0 and g.level[y] == 0:
+                emit(False, f"scale(c, {i}, {x}, {y}, @K)", f"scale_d(c, d, nd, {i}, {x}, {y}, @K)")
+            elif not lv0 and g.level[x] == 0:
+                emit(False, f"scale(c, {i}, {y}, {x}, @K)", f"scale_d(c, d, nd, {i}, {y}, {x}, @K)")
+            else:
+                emit(lv0, f"mul(c, {i}, {x}, {y}, @K)", f"mul_d(c, d, nd, {i}, {x}, {y}, @K)")
+        elif op == "div":
+            x, y = a
+            fn = "div_const" if (lv0 or g.level[y] == 0) else "div"
+            emit(lv0, f"{fn}(c, {i}, {x}, {y}, @K)", f"{fn}_d(c, d, nd, {i}, {x}, {y}, @K)")
+        elif op in ("square", "sqrt", "exp", "log"):
+            emit(lv0, f"{op}(c, {i}, {a[0]}, @K)", f"{op}_d(c, d, nd, {i}, {a[0]}, @K)")
+        elif op == "pow":
+            al = _lit(g.value[i])
+            emit(lv0, f"power(c, {i}, {a[0]}, {al}, @K)",
+                 f"power_d(c, d, nd, {i}, {a[0]}, {al}, @K)")
+        elif op in ("sin", "cos"):
+            if i in done_pairs:
+                continue
+            s_row, c_row = (i, partner[i]) if op == "sin" else (partner[i], i)
+            done_pairs.update((s_row, c_row))
+            emit(lv0, f"sincos(c, {s_row}, {c_row}, {a[0]}, @K)",
+                 f"sincos_d(c, d, nd, {s_row}, {c_row}, {a[0]}, @K)")
+        elif op in ("tan", "tanh"):
+            sg = "1.0" if op == "tan" else "-1.0"
+            emit(lv0, f"tan_like(c, {i}, {hidden[i]}, {a[0]}, {sg}, @K)",
+                 f"tan_like_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, {sg}, @K)")
+        elif op == "atan":
+            emit(lv0, f"atan(c, {i}, {hidden[i]}, {a[0]}, @K)",
+                 f"atan_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, @K)")
+        elif op == "atan2":
+            emit(lv0, f"atan2(c, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)",
+                 f"atan2_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)")
+        elif op == "sgnsq":
+            if lv0:
+                emit(True, f"sgnsq(c, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)",
+                     f"sgnsq_d(c, d, nd, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)")
+            else:
+                j = switch_index[i]
+                emit(False, f"sgnsq(c, {i}, {a[0]}, sw[{j}], k)",
+                     f"sgnsq_d(c, d, nd, {i}, {a[0]}, sw[{j}], k)",
+                     pre=f"if k == 0: sw[{j}] = choose_sign(c[{a[0]}, 0], sw[{j}], lock[{j}])")
+        elif op == "where":
+            cnd, x, y = a
+            if lv0:
+                sgn = f"1.0 if c[{cnd}, 0] > 0.0 else -1.0"
+                emit(True, f"select(c, {i}, {x}, {y}, {sgn}, 0)",
+                     f"select_d(c, d, nd, {i}, {x}, {y}, {sgn}, 0)")
+            else:
+                j = switch_index[i]
+                emit(False, f"select(c, {i}, {x}, {y}, sw[{j}], k)",
+                     f"select_d(c, d, nd, {i}, {x}, {y}, sw[{j}], k)",
+                     pre=f"if k == 0: sw[{j}] = choose_sign(c[{cnd}, 0], sw[{j}], lock[{j}])")
+        else:  # pragma: no cover - every op of expr.OPS is handled above
+            raise NotImplementedError(f"no recurrence for operation {op!r}")
+
+    state_rows = [*tm.state_nodes, *quad_rows]
+    rhs_rows = [*tm.rhs_nodes, *tm.cost_nodes]
+    upd: list[str] = []
+    for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
+        upd.append(f"            c[{s_row}, k + 1] = c[{f_row}, k] * inv")
+    dupd: list[str] = []
+    for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
+        dupd.append(f"                    d[{s_row}, k + 1, m] = d[{f_row}, k, m] * inv")
+
+    nev = len(tm.event_nodes)
+    needs_last = 1 if (nev or tm.switch_nodes) else 0
+    i64 = "dtype=np.int64"
+    src = [
+        "",
+        "# ==== generated for this model ====",
+        f"N_ROWS = {rows}",
+        f"NX = {len(state_rows)}",
+        f"NX_CTRL = {tm.n_states}",
+        f"TIME_ROW = {tm.time_node}",
+        f"STATE_ROWS = np.array({state_rows!r}, {i64})",
+        f"PARAM_ROWS = np.array({list(tm.param_nodes)!r}, {i64})",
+        f"NSW = {len(tm.switch_nodes)}",
+        f"SW_ROWS = np.array({sw_cond_rows!r}, {i64})",
+        f"NEV = {nev}",
+        f"EV_ROWS = np.array({list(tm.event_nodes)!r}, {i64})",
+        "EV_DIR = np.zeros(NEV, dtype=np.int64)",
+        "EV_TERM = np.zeros(NEV, dtype=np.int64)",
+        f"KMAX_EXTRA = {needs_last}",
+        "",
+        "",
+        "@njit(cache=True)",
+        "def _init_consts(c, d, nd):",
+        *(init_lines or ["    pass"]),
+        "",
+        "",
+        "@njit(cache=True)",
+        "def _jet(c, d, nd, order, sw, lock):",
+        f"    for k in range(order + {needs_last}):",
+        *(jet_lines or ["        pass"]),
+        "        if k < order:",
+        "            inv = 1.0 / (k + 1)",
+        *upd,
+        "            if nd > 0:",
+        "                for m in range(nd):",
+        *dupd,
+        "",
+    ]
+    return "\n".join(src), rows, len(tm.switch_nodes)
+
+
+def build_kernel(tm: TracedModel, event_dirs: tuple[int, ...] = (),
+                 event_terminal: tuple[bool, ...] = ()) -> Kernel:
+    """Generate, write (once) and import the kernel module of a traced model."""
+    body, n_rows, n_sw = _generate(tm)
+    nev = len(tm.event_nodes)
+    body += (f"EV_DIR = np.array({list(event_dirs)!r}, dtype=np.int64)\n"
+             f"EV_TERM = np.array({[int(b) for b in event_terminal]!r}, dtype=np.int64)\n")
+    if len(event_dirs) != nev or len(event_terminal) != nev:
+        raise ValueError("one direction and one terminal flag per event are needed")
+    driver = (_HERE / "_driver.py").read_text()
+    recs = (_HERE / "_recurrences.py").read_text()
+    text = driver + body
+    digest = hashlib.sha256(
+        (text + recs + numba.__version__ + sys.version).encode()).hexdigest()[:24]
+    name = f"dtk_{digest}"
+    cache = kernel_cache_dir()
+    cache.mkdir(parents=True, exist_ok=True)
+    path = cache / f"{name}.py"
+    from_cache = path.exists() and (cache / "__pycache__").is_dir() and any(
+        (cache / "__pycache__").glob(f"{name}.*"))
+    if not path.exists():
+        fd, tmp = tempfile.mkstemp(dir=cache, prefix=f".{name}", suffix=".tmp")
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    module = _LOADED.get(name)
+    if module is None:
+        spec = importlib.util.spec_from_file_location(name, path)
+        if spec is None or spec.loader is None:  # pragma: no cover
+            raise ImportError(f"cannot load the kernel module {path}")
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+        _LOADED[name] = module
+    return Kernel(module=module, path=path, n_rows=n_rows, n_states=tm.n_states,
+                  n_quadratures=len(tm.cost_nodes), n_params=tm.n_params,
+                  n_switches=n_sw, n_events=nev, from_cache=from_cache)

@@ -1,0 +1,1 @@
+"""ROS 2 nodes (rclpy) over the airship_sim libraries."""

@@ -1,0 +1,203 @@
+"""Small shared helpers for the project's rclpy nodes: main() boilerplate, QoS, message types.
+
+``run_node`` is the Jazzy-style main: ``rclpy.init(args=args)``; spin; catch KeyboardInterrupt
+and ExternalShutdownException; finally destroy the node and ``rclpy.try_shutdown()``. SIGINT and
+SIGTERM raise KeyboardInterrupt in the main thread (rclpy's own signal handler is off) so that a
+node can finish its work (drain queues, close files) while its context is still valid; exit 0.
+Bad parameters give one error line and exit code 2.
+"""
+
+from __future__ import annotations
+
+import importlib
+import signal
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any, Protocol
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor, ParameterType
+from rclpy.exceptions import (
+    InvalidParameterValueException,
+    ParameterException,
+    ParameterUninitializedException,
+)
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import (
+    DurabilityPolicy,
+    HistoryPolicy,
+    QoSProfile,
+    ReliabilityPolicy,
+)
+from rclpy.signals import SignalHandlerOptions
+
+from airship_sim.bag.qos import QosProfile
+
+__all__ = [
+    "ConfigError",
+    "FinishingNode",
+    "bag_qos_from_rclpy",
+    "declare_string_array",
+    "get_string_array",
+    "import_message_type",
+    "rclpy_qos_from_bag",
+    "run_node",
+]
+
+
+class ConfigError(Exception):
+    """A node's configuration (parameters) is invalid; the message names the bad value."""
+
+
+class FinishingNode(Protocol):
+    """A node with optional hooks used by :func:`run_node`."""
+
+    def finish(self, executor: SingleThreadedExecutor) -> None: ...
+
+    def done(self) -> bool: ...
+
+
+def import_message_type(msgtype: str) -> Any:
+    """The Python class of ``pkg/msg/Type``; ConfigError if it cannot be imported."""
+    parts = msgtype.split("/")
+    if len(parts) == 2:
+        parts = [parts[0], "msg", parts[1]]
+    if len(parts) != 3 or not all(parts):
+        raise ConfigError(f"not a message type name: {msgtype!r}")
+    try:
+        module = importlib.import_module(f"{parts[0]}.{parts[1]}")
+        return getattr(module, parts[2])
+    except (ImportError, AttributeError):
+        raise ConfigError(f"message type {msgtype!r} is not installed") from None
+
+
+def _name(enum_value: Any) -> str:
+    return str(getattr(enum_value, "name", enum_value)).lower()
+
+
+def bag_qos_from_rclpy(q: QoSProfile) -> QosProfile:
+    """rclpy QoSProfile (e.g. a publisher's offered QoS) -> the bag's plain QosProfile."""
+
+    def ns(d: Any) -> int:
+        return int(getattr(d, "nanoseconds", 0))
+
+    def enum(value: Any, allowed: Sequence[str]) -> str:
+        name = _name(value)
+        return name if name in allowed else "unknown"
+
+    return QosProfile(
+        history=enum(q.history, ("system_default", "keep_last", "keep_all")),
+        depth=int(q.depth),
+        reliability=enum(q.reliability, ("system_default", "reliable", "best_effort",
+                                         "best_available")),
+        durability=enum(q.durability, ("system_default", "transient_local", "volatile",
+                                       "best_available")),
+        deadline_ns=ns(q.deadline),
+        lifespan_ns=ns(q.lifespan),
+        liveliness=enum(q.liveliness, ("system_default", "automatic", "manual_by_topic",
+                                       "best_available")),
+        liveliness_lease_duration_ns=ns(q.liveliness_lease_duration),
+        avoid_ros_namespace_conventions=bool(q.avoid_ros_namespace_conventions),
+    )
+
+
+def matching_qos(offered: Sequence[QosProfile], depth: int) -> QoSProfile:
+    """A subscription QoS compatible with every offered profile, keep-last ``depth``.
+
+    Reliable only if every publisher is reliable; transient-local only if every publisher is.
+    """
+    reliable = bool(offered) and all(p.reliability == "reliable" for p in offered)
+    transient = bool(offered) and all(p.durability == "transient_local" for p in offered)
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if transient else DurabilityPolicy.VOLATILE,
+    )
+
+
+def rclpy_qos_from_bag(offered: Sequence[QosProfile], depth: int) -> QoSProfile:
+    """A publisher QoS replaying a recorded topic: its first offered reliability/durability."""
+    p = offered[0] if offered else QosProfile()
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=depth,
+        reliability=(ReliabilityPolicy.BEST_EFFORT if p.reliability == "best_effort"
+                     else ReliabilityPolicy.RELIABLE),
+        durability=(DurabilityPolicy.TRANSIENT_LOCAL if p.durability == "transient_local"
+                    else DurabilityPolicy.VOLATILE),
+    )
+
+
+def declare_string_array(node: Node, name: str, description: str, read_only: bool = True) -> None:
+    """Declare a string-array parameter whose default is empty (rclpy cannot type ``[]``).
+
+    Read it with :func:`get_string_array`.
+    """
+    node.declare_parameter(name, Parameter.Type.STRING_ARRAY, ParameterDescriptor(
+        type=ParameterType.PARAMETER_STRING_ARRAY, description=description,
+        read_only=read_only))
+
+
+def get_string_array(node: Node, name: str) -> list[str]:
+    """The value of a string-array parameter; [] when unset; empty strings dropped."""
+    try:
+        value = node.get_parameter(name).value
+    except ParameterUninitializedException:
+        return []
+    return [str(v) for v in (value or []) if v]
+
+
+def _raise_interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
+def run_node(
+    make_node: Callable[[], Node], args: Sequence[str] | None = None, *, prog: str = "node"
+) -> int:
+    """Init rclpy, build the node, spin until SIGINT/SIGTERM/shutdown or ``node.done()``.
+
+    Before destroying the node, ``node.finish(executor)`` is called if the node has it
+    (still able to take messages). Returns the exit code: 0 on a clean stop, 2 on a
+    configuration error (message on stderr, no traceback).
+    """
+    rclpy.init(args=list(args) if args is not None else None,
+               signal_handler_options=SignalHandlerOptions.NO)
+    signal.signal(signal.SIGINT, _raise_interrupt)
+    signal.signal(signal.SIGTERM, _raise_interrupt)
+    node: Node | None = None
+    executor = SingleThreadedExecutor()
+    code = 0
+    try:
+        node = make_node()
+        executor.add_node(node)
+        done = getattr(node, "done", None)
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+            if done is not None and done():
+                break
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except (ConfigError, InvalidParameterValueException, ParameterException) as exc:
+        print(f"{prog}: error: {exc}", file=sys.stderr)
+        code = 2
+    finally:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut finish()
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        if node is not None:
+            finish = getattr(node, "finish", None)
+            try:
+                if finish is not None and rclpy.ok():
+                    finish(executor)
+                elif finish is not None:
+                    finish(None)
+            except Exception as exc:  # the bag must be reported, not a traceback
+                print(f"{prog}: error while finishing: {exc}", file=sys.stderr)
+                code = code or 1
+            executor.remove_node(node)
+            node.destroy_node()
+        executor.shutdown()
+        rclpy.try_shutdown()
+    return code

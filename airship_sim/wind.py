@@ -1,0 +1,500 @@
+"""Wind environment: mean wind + Dryden turbulence + discrete 1-cosine gusts, per control tick.
+
+Pure Python + numpy, no ROS, no vehicle data. SI units at the interface.
+
+Frames and sign convention
+--------------------------
+Earth axes of MODEL.md: x_E along the approach track (the direction the airship flies to
+the landing point), z_E down. The wind is the velocity of the air relative to the ground
+in these axes: u_g along +x_E, w_g along +z_E (so w_g > 0 is a downdraft). A *head wind*
+blows against the direction of flight, i.e. toward -x_E: a head wind of speed W gives
+u_g = -W < 0, and with MODEL.md's u_r = u - u_gb the airspeed exceeds the ground speed by
+W. A tail wind gives u_g = +W.
+
+Wind seen by the integrator
+---------------------------
+The Taylor-series integrator steps inside control ticks [t_k, t_k + dt], where the wind must
+be an analytic function of time. :meth:`WindModel.advance` returns, per tick, a
+:class:`WindSegment` that is linear in time,
+
+    u_g(t) = ug0 + ug1 (t - t_ref),  w_g(t) = wg0 + wg1 (t - t_ref),  t in [t_k, t_k + dt],
+
+with t_ref = t_k. Its end values are the tick-boundary values of the total wind, so the
+wind is continuous across ticks (the end of one tick is, to rounding, the start of the
+next) and its acceleration ug1, wg1 (the gust-acceleration terms of MODEL.md) is constant
+inside a tick and steps at tick boundaries, which are segment boundaries anyway.
+
+The tick-boundary value is the sum of
+- the mean wind (constant);
+- the Dryden turbulence (:mod:`airship_sim.gusts`), generated at its own fixed sample
+  interval T_s on a grid anchored at the first tick's start, and linearly interpolated
+  between samples. Samples are produced on demand, each with the altitude and airspeed
+  passed to the ``advance`` call that needs it; the value at t_k + dt can need samples
+  up to one T_s beyond it, generated with the h and V of the current tick (a look-ahead
+  of at most dt + T_s). If dt > T_s the segment is the chord between the boundary values
+  and skips the samples in between (content above the tick rate is lost); choose
+  T_s <= dt, ideally T_s = dt with ticks on the sample grid, where the segments are exactly
+  the interpolant. Variance and correlation are exact at the samples; between samples the
+  linear interpolation smooths slightly.
+- the discrete 1-cosine gusts, evaluated exactly at each tick boundary, so inside a tick
+  the gust is approximated by its chord. The deviation is at most about
+  v_m pi^2 dt^2 / (16 t_m^2) (0.15 % of v_m for dt = 0.1 s, t_m = 2 s); the gust slope
+  inside a tick is the mean slope over the tick.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+import numbers
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from airship_sim.gusts import (
+    FT_TO_M,
+    KT_TO_MPS,
+    MIL_MIN_ALTITUDE_FT,
+    W20_KT,
+    DrydenParameters,
+    DrydenTurbulence,
+    one_minus_cosine,
+)
+
+__all__ = [
+    "GustConfig",
+    "TurbulenceConfig",
+    "WindConfig",
+    "WindHistory",
+    "WindModel",
+    "WindSample",
+    "WindSegment",
+]
+
+_GUST_AXES = ("u", "w")
+_GUST_SHAPES = ("full", "ramp")
+_DIRECTIONS = ("head", "tail")
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _is_real(value: object) -> bool:
+    """A finite real scalar (numpy scalars included, bool excluded)."""
+    return (
+        isinstance(value, numbers.Real)
+        and not isinstance(value, bool | np.bool_)
+        and math.isfinite(float(value))
+    )
+
+
+def _finite(
+    cls: str, name: str, value: object, *, low: float | None = None, strict: bool = False
+) -> float:
+    """Validate a finite real number (optionally bounded below) and return it as float."""
+    ok = False
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        v = float(value)
+        ok = math.isfinite(v)
+        if ok and low is not None:
+            ok = v > low if strict else v >= low
+        if ok:
+            return v
+    bound = "" if low is None else f" {'>' if strict else '>='} {low:g}"
+    raise ValueError(f"{cls}.{name} must be a finite number{bound}, got {value!r}")
+
+
+def _choice(cls: str, name: str, value: object, choices: tuple[str, ...]) -> str:
+    if not isinstance(value, str) or value not in choices:
+        raise ValueError(f"{cls}.{name} must be one of {', '.join(choices)}; got {value!r}")
+    return value
+
+
+@dataclass(frozen=True)
+class GustConfig:
+    """One discrete 1-cosine gust, v = v_m / 2 (1 - cos(pi (t - t_0) / t_m)).
+
+    Attributes:
+        start_s: start time t_0 [s] (simulation time).
+        ramp_s: time to peak t_m [s] (> 0). The ``"full"`` shape rises to the peak at
+            t_0 + t_m and returns to 0 at t_0 + 2 t_m; ``"ramp"`` (MIL-F-8785C 3.7.4)
+            rises over t_m and holds v_m.
+        amplitude_mps: peak v_m [m/s], signed along the axis (earth axes: +u along the
+            track, i.e. a negative u gust strengthens a head wind; +w down, a downdraft).
+        axis: ``"u"`` (x_E, longitudinal) or ``"w"`` (z_E, vertical).
+        shape: ``"full"`` (default) or ``"ramp"``.
+    """
+
+    start_s: float
+    ramp_s: float
+    amplitude_mps: float
+    axis: str = "w"
+    shape: str = "full"
+
+    def __post_init__(self) -> None:
+        c = "GustConfig"
+        _finite(c, "start_s", self.start_s)
+        _finite(c, "ramp_s", self.ramp_s, low=0.0, strict=True)
+        _finite(c, "amplitude_mps", self.amplitude_mps)
+        _choice(c, "axis", self.axis, _GUST_AXES)
+        _choice(c, "shape", self.shape, _GUST_SHAPES)
+
+    def velocity(self, t_s: float | np.ndarray) -> np.ndarray:
+        """Gust velocity along :attr:`axis` at time ``t_s`` [s] -> [m/s]."""
+        return one_minus_cosine(
+            t_s, self.start_s, self.ramp_s, self.amplitude_mps, hold=self.shape == "ramp"
+        )
+
+
+@dataclass(frozen=True)
+class TurbulenceConfig:
+    """Dryden turbulence, MIL-F-8785C low-altitude form (see :mod:`airship_sim.gusts`).
+
+    Attributes:
+        intensity: ``"none"``, ``"light"``, ``"moderate"``, ``"severe"`` (W20 = 0 / 15 / 30
+            / 45 kt), or W20 itself as a number in knots (>= 0).
+        sample_interval_s: sample interval T_s of the generator [s] (> 0).
+        min_airspeed_mps: V_min [m/s] (> 0); the filters use max(V_air, V_min) since they are
+            singular at V = 0 (MODEL.md suggests 1-2 m/s).
+        min_altitude_m: altitude clamp [m] (> 0; MIL-F-8785C: 10 ft = 3.048 m).
+    """
+
+    intensity: str | float = "light"
+    sample_interval_s: float = 0.1
+    min_airspeed_mps: float = 1.5
+    min_altitude_m: float = MIL_MIN_ALTITUDE_FT * FT_TO_M
+
+    def __post_init__(self) -> None:
+        c = "TurbulenceConfig"
+        if isinstance(self.intensity, str):
+            _choice(c, "intensity", self.intensity, tuple(W20_KT))
+        elif not (
+            _is_number(self.intensity)
+            and math.isfinite(float(self.intensity))
+            and float(self.intensity) >= 0.0
+        ):
+            raise ValueError(
+                f"{c}.intensity must be one of {', '.join(W20_KT)} or W20 in kt as a finite"
+                f" number >= 0; got {self.intensity!r}"
+            )
+        _finite(c, "sample_interval_s", self.sample_interval_s, low=0.0, strict=True)
+        _finite(c, "min_airspeed_mps", self.min_airspeed_mps, low=0.0, strict=True)
+        _finite(c, "min_altitude_m", self.min_altitude_m, low=0.0, strict=True)
+
+    @property
+    def w20_kt(self) -> float:
+        """Wind speed at 20 ft, W20 [kt]."""
+        if isinstance(self.intensity, str):
+            return W20_KT[self.intensity]
+        return float(self.intensity)
+
+    @property
+    def w20_mps(self) -> float:
+        """Wind speed at 20 ft, W20 [m/s]."""
+        return self.w20_kt * KT_TO_MPS
+
+
+@dataclass(frozen=True)
+class WindConfig:
+    """Complete wind scenario: mean wind, turbulence, discrete gusts, seed.
+
+    Attributes:
+        mean_speed_mps: mean wind speed W [m/s] (>= 0), constant in time and altitude.
+        mean_direction: ``"head"`` (u_g = -W, blowing toward -x_E against the approach) or
+            ``"tail"`` (u_g = +W).
+        turbulence: Dryden settings.
+        gusts: discrete gusts (a list is accepted and stored as a tuple).
+        seed: seed of ``numpy.random.Generator(PCG64(seed))`` for the turbulence (int >= 0).
+    """
+
+    mean_speed_mps: float = 0.0
+    mean_direction: str = "head"
+    turbulence: TurbulenceConfig = field(default_factory=TurbulenceConfig)
+    gusts: tuple[GustConfig, ...] = ()
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        c = "WindConfig"
+        _finite(c, "mean_speed_mps", self.mean_speed_mps, low=0.0)
+        _choice(c, "mean_direction", self.mean_direction, _DIRECTIONS)
+        if not isinstance(self.turbulence, TurbulenceConfig):
+            raise ValueError(f"{c}.turbulence must be a TurbulenceConfig, got {self.turbulence!r}")
+        if isinstance(self.gusts, list):
+            object.__setattr__(self, "gusts", tuple(self.gusts))
+        if not isinstance(self.gusts, tuple):
+            raise ValueError(f"{c}.gusts must be a tuple of GustConfig, got {self.gusts!r}")
+        for i, g in enumerate(self.gusts):
+            if not isinstance(g, GustConfig):
+                raise ValueError(f"{c}.gusts[{i}] must be a GustConfig, got {g!r}")
+        if not (isinstance(self.seed, int) and not isinstance(self.seed, bool) and self.seed >= 0):
+            raise ValueError(f"{c}.seed must be an integer >= 0, got {self.seed!r}")
+
+    @property
+    def mean_ug_mps(self) -> float:
+        """Mean wind along x_E [m/s]: -W for a head wind, +W for a tail wind."""
+        return -self.mean_speed_mps if self.mean_direction == "head" else self.mean_speed_mps
+
+
+@dataclass(frozen=True)
+class WindSegment:
+    """Total wind over one tick, linear in time (earth axes, m/s).
+
+    u_g(t) = ug0 + ug1 (t - t_ref), w_g(t) = wg0 + wg1 (t - t_ref) for t in [t_ref, t_end].
+
+    Attributes:
+        t_ref: reference time, the start of the tick t_k [s].
+        ug0: u_g at t_ref [m/s].
+        ug1: du_g/dt over the tick [m/s^2].
+        wg0: w_g at t_ref [m/s] (positive down).
+        wg1: dw_g/dt over the tick [m/s^2].
+        t_end: end of the tick t_k + dt [s].
+    """
+
+    t_ref: float
+    ug0: float
+    ug1: float
+    wg0: float
+    wg1: float
+    t_end: float
+
+    def ug(self, t: float) -> float:
+        """u_g(t) [m/s]."""
+        return self.ug0 + self.ug1 * (t - self.t_ref)
+
+    def wg(self, t: float) -> float:
+        """w_g(t) [m/s]."""
+        return self.wg0 + self.wg1 * (t - self.t_ref)
+
+
+@dataclass(frozen=True)
+class WindSample:
+    """Wind at one time (earth axes, m/s): total and gust part (total minus mean wind).
+
+    Attributes:
+        t: time [s].
+        ug, wg: total wind [m/s].
+        ug_gust, wg_gust: turbulence plus discrete gusts [m/s].
+    """
+
+    t: float
+    ug: float
+    wg: float
+    ug_gust: float
+    wg_gust: float
+
+
+@dataclass(frozen=True)
+class WindHistory:
+    """Tick-boundary knots of the piecewise-linear wind (earth axes, m/s), for plots and ROS.
+
+    Between knots the wind is linear. ``*_turb`` is the Dryden part, ``*_discrete`` the
+    1-cosine gusts, ``*_gust`` their sum; the total is mean + gust.
+    """
+
+    t: np.ndarray
+    ug: np.ndarray
+    wg: np.ndarray
+    ug_gust: np.ndarray
+    wg_gust: np.ndarray
+    ug_turb: np.ndarray
+    wg_turb: np.ndarray
+    ug_discrete: np.ndarray
+    wg_discrete: np.ndarray
+
+
+class WindModel:
+    """Wind at the airship, advanced tick by tick with the airship's altitude and airspeed.
+
+    Usage: call :meth:`advance` once per control tick, in order, with contiguous ticks
+    (t_k equal to the previous t_k + dt). The first call anchors the turbulence sample
+    grid at its t_k. Calling :meth:`advance` again with the start and length of the last
+    tick returns the same segment (idempotent), so a tick can be re-integrated.
+
+    Args:
+        config: the wind scenario.
+    """
+
+    def __init__(self, config: WindConfig) -> None:
+        if not isinstance(config, WindConfig):
+            raise ValueError(f"config must be a WindConfig, got {config!r}")
+        self.config = config
+        tc = config.turbulence
+        self._mean_u = config.mean_ug_mps
+        self._turb = DrydenTurbulence(
+            tc.w20_mps,
+            tc.sample_interval_s,
+            config.seed,
+            min_airspeed_mps=tc.min_airspeed_mps,
+            min_altitude_m=tc.min_altitude_m,
+        )
+        self._ts = tc.sample_interval_s
+        self._t0: float | None = None
+        self._su: list[float] = []  # turbulence samples at t0 + j T_s
+        self._sw: list[float] = []
+        # tick-boundary knots
+        self._kt: list[float] = []
+        self._ku_t: list[float] = []
+        self._kw_t: list[float] = []
+        self._ku_d: list[float] = []
+        self._kw_d: list[float] = []
+        self._segments: list[WindSegment] = []
+
+    # -- internals -----------------------------------------------------------------------
+    def _discrete(self, t: float) -> tuple[float, float]:
+        u = w = 0.0
+        for g in self.config.gusts:
+            v = float(g.velocity(t))
+            if g.axis == "u":
+                u += v
+            else:
+                w += v
+        return u, w
+
+    def _turbulence(self, t: float, h: float, V: float) -> tuple[float, float]:
+        assert self._t0 is not None
+        s = (t - self._t0) / self._ts
+        j = max(math.floor(s), 0)
+        while len(self._su) < j + 2:
+            u, w = self._turb.step(h, V)
+            self._su.append(u)
+            self._sw.append(w)
+        f = s - j
+        if f <= 0.0:
+            return self._su[j], self._sw[j]
+        return (
+            self._su[j] + f * (self._su[j + 1] - self._su[j]),
+            self._sw[j] + f * (self._sw[j + 1] - self._sw[j]),
+        )
+
+    def _knot(self, t: float, h: float, V: float) -> None:
+        ut, wt = self._turbulence(t, h, V)
+        ud, wd = self._discrete(t)
+        self._kt.append(t)
+        self._ku_t.append(ut)
+        self._kw_t.append(wt)
+        self._ku_d.append(ud)
+        self._kw_d.append(wd)
+
+    def _total(self, i: int) -> tuple[float, float]:
+        return (
+            self._mean_u + (self._ku_t[i] + self._ku_d[i]),
+            self._kw_t[i] + self._kw_d[i],
+        )
+
+    # -- public --------------------------------------------------------------------------
+    @property
+    def segments(self) -> tuple[WindSegment, ...]:
+        """All segments returned so far, in time order."""
+        return tuple(self._segments)
+
+    def turbulence_parameters(self, altitude_m: float) -> DrydenParameters:
+        """Dryden intensities and scale lengths used at ``altitude_m`` [m] (clamped)."""
+        return self._turb.parameters(altitude_m)
+
+    def advance(
+        self, t_k: float, dt: float, altitude_m: float, airspeed_mps: float
+    ) -> WindSegment:
+        """Wind over the tick [t_k, t_k + dt] as a linear function of time.
+
+        Args:
+            t_k: start of the tick [s]; must equal the end of the previous tick.
+            dt: tick length [s] (> 0).
+            altitude_m: airship altitude h at t_k [m] (for the Dryden scales; clamped).
+            airspeed_mps: airspeed V_air at t_k [m/s] (>= 0; V_min applies).
+
+        Returns:
+            The :class:`WindSegment` with t_ref = t_k, continuous with the previous one.
+            It is valid on any sub-interval of the tick (event-split integration inside a
+            tick uses the same segment); repeating the call for the same tick returns it.
+
+        Raises:
+            ValueError: non-finite or out-of-range arguments, or a tick that does not
+                continue the previous one.
+        """
+        for name, v in (("t_k", t_k), ("altitude_m", altitude_m)):
+            if not _is_real(v):
+                raise ValueError(f"{name} must be a finite number, got {v!r}")
+        if not (_is_real(dt) and dt > 0.0):
+            raise ValueError(f"dt must be a finite number > 0, got {dt!r}")
+        if not (_is_real(airspeed_mps) and airspeed_mps >= 0.0):
+            raise ValueError(f"airspeed_mps must be a finite number >= 0, got {airspeed_mps!r}")
+        t_k, dt = float(t_k), float(dt)
+        altitude_m, airspeed_mps = float(altitude_m), float(airspeed_mps)
+        t_end = t_k + dt
+        if self._t0 is None:
+            self._t0 = t_k
+            self._knot(t_k, altitude_m, airspeed_mps)
+        else:
+            last = self._segments[-1] if self._segments else None
+            tol = 1e-9 * max(1.0, abs(t_k))
+            if (
+                last is not None
+                and abs(t_k - last.t_ref) <= tol
+                and abs(dt - (last.t_end - last.t_ref)) <= tol
+            ):
+                return last
+            t_prev = self._kt[-1]
+            if abs(t_k - t_prev) > tol:
+                raise ValueError(
+                    f"t_k must continue the previous tick (expected {t_prev!r}), got {t_k!r}"
+                )
+            t_k = t_prev  # remove rounding drift; the start value is the previous end value
+            t_end = t_k + dt
+        self._knot(t_end, altitude_m, airspeed_mps)
+        u0, w0 = self._total(-2)
+        u1, w1 = self._total(-1)
+        span = t_end - t_k
+        seg = WindSegment(
+            t_ref=t_k, ug0=u0, ug1=(u1 - u0) / span, wg0=w0, wg1=(w1 - w0) / span, t_end=t_end
+        )
+        self._segments.append(seg)
+        return seg
+
+    def sample(self, t: float) -> WindSample:
+        """Wind at time ``t`` [s] as the integrator saw it (within the ticks advanced so far).
+
+        Raises:
+            ValueError: ``t`` outside the advanced ticks.
+        """
+        if not self._segments or not (self._kt[0] <= t <= self._kt[-1]):
+            span = f"[{self._kt[0]!r}, {self._kt[-1]!r}]" if self._segments else "empty"
+            raise ValueError(f"t must lie within the advanced ticks {span}, got {t!r}")
+        i = min(max(bisect.bisect_right(self._kt, t) - 1, 0), len(self._kt) - 2)
+        f = (t - self._kt[i]) / (self._kt[i + 1] - self._kt[i])
+
+        def lerp(a: list[float]) -> float:
+            return a[i] + f * (a[i + 1] - a[i])
+
+        ug_gust = lerp(self._ku_t) + lerp(self._ku_d)
+        wg_gust = lerp(self._kw_t) + lerp(self._kw_d)
+        seg = self._segments[i]
+        return WindSample(t=t, ug=seg.ug(t), wg=seg.wg(t), ug_gust=ug_gust, wg_gust=wg_gust)
+
+    def history(self) -> WindHistory:
+        """Tick-boundary knots so far (empty arrays before the first :meth:`advance`)."""
+        ut = np.array(self._ku_t, dtype=float)
+        wt = np.array(self._kw_t, dtype=float)
+        ud = np.array(self._ku_d, dtype=float)
+        wd = np.array(self._kw_d, dtype=float)
+        return WindHistory(
+            t=np.array(self._kt, dtype=float),
+            ug=self._mean_u + (ut + ud),
+            wg=wt + wd,
+            ug_gust=ut + ud,
+            wg_gust=wt + wd,
+            ug_turb=ut,
+            wg_turb=wt,
+            ug_discrete=ud,
+            wg_discrete=wd,
+        )
+
+    def turbulence_samples(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Raw Dryden samples on the generator grid: (t [s], u_g [m/s], w_g [m/s])."""
+        n = len(self._su)
+        t0 = 0.0 if self._t0 is None else self._t0
+        return (
+            t0 + self._ts * np.arange(n, dtype=float),
+            np.array(self._su, dtype=float),
+            np.array(self._sw, dtype=float),
+        )
