@@ -40,6 +40,7 @@ from .model import TracedModel
 __all__ = ["Kernel", "build_kernel", "kernel_cache_dir"]
 
 _HERE = Path(__file__).resolve().parent
+_CHUNK_NODES = int(os.environ.get("AIRSHIP_DT_CHUNK", "24"))
 _LOADED: dict[str, ModuleType] = {}
 
 
@@ -109,13 +110,17 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     sw_cond_rows = [g.args[node][0] for node in tm.switch_nodes]
 
     init_lines: list[str] = []
-    jet_lines: list[str] = []
+    jet_blocks: list[list[str]] = []
     done_pairs: set[int] = set()
 
     def emit(level0: bool, primal: str, dual: str, pre: str | None = None) -> None:
         kk = "0" if level0 else "k"
-        out = init_lines if level0 else jet_lines
-        ind = "    " if level0 else "        "
+        if level0:
+            out = init_lines
+        else:
+            jet_blocks.append([])
+            out = jet_blocks[-1]
+        ind = "    "
         if pre is not None:
             out.append(ind + pre)
         out.append(ind + primal.replace("@K", kk))
@@ -203,6 +208,15 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
 
     nev = len(tm.event_nodes)
     needs_last = 1 if (nev or tm.switch_nodes) else 0
+    # numba's compile time grows faster than linearly with a function's size:
+    # the recurrence is split into chunk functions of a few dozen nodes each
+    chunk_src: list[str] = []
+    calls: list[str] = []
+    for n_chunk, start in enumerate(range(0, len(jet_blocks), _CHUNK_NODES)):
+        body_lines = [ln for blk in jet_blocks[start:start + _CHUNK_NODES] for ln in blk]
+        chunk_src += ["", "", "@njit(cache=True)",
+                      f"def _jet_part{n_chunk}(c, d, nd, k, sw, lock):", *body_lines]
+        calls.append(f"        _jet_part{n_chunk}(c, d, nd, k, sw, lock)")
     i64 = "dtype=np.int64"
     src = [
         "",
@@ -225,12 +239,13 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         "@njit(cache=True)",
         "def _init_consts(c, d, nd):",
         *(init_lines or ["    pass"]),
+        *chunk_src,
         "",
         "",
         "@njit(cache=True)",
         "def _jet(c, d, nd, order, sw, lock):",
         f"    for k in range(order + {needs_last}):",
-        *(jet_lines or ["        pass"]),
+        *(calls or ["        pass"]),
         "        if k < order:",
         "            inv = 1.0 / (k + 1)",
         *upd,

@@ -80,6 +80,10 @@ class Sensitivity:
 
     states: Sequence[str | int] | str = ()
     params: Sequence[str] = ()
+    #: explicit seeds instead (chaining segments, eq. 7): d x0 / d a, shape
+    #: (n_states, n_dirs), and d (inputs, params) / d a, shape (n_inputs + n_params, n_dirs)
+    state_seed: Any = None
+    param_seed: Any = None
 
 
 @dataclass
@@ -289,6 +293,8 @@ class TaylorIntegrator:
 
     def _seeds(self, sens: Sensitivity) -> tuple[int, FloatArray, FloatArray, tuple[str, ...]]:
         m = self.model
+        if sens.state_seed is not None or sens.param_seed is not None:
+            return self._explicit_seeds(sens)
         states = sens.states
         if isinstance(states, str):
             if states != "all":
@@ -325,6 +331,31 @@ class TaylorIntegrator:
             dp[p, len(s_idx) + col] = 1.0
         names = tuple(f"x0.{m.state_names[s]}" for s in s_idx) + tuple(all_p[p] for p in p_idx)
         return nd, xd, dp, names
+
+    def _explicit_seeds(self, sens: Sensitivity
+                        ) -> tuple[int, FloatArray, FloatArray, tuple[str, ...]]:
+        m = self.model
+        n_all = m.n_inputs + m.n_params
+        xs = None if sens.state_seed is None else np.asarray(sens.state_seed, dtype=float)
+        ps = None if sens.param_seed is None else np.asarray(sens.param_seed, dtype=float)
+        nd = xs.shape[1] if xs is not None and xs.ndim == 2 else (
+            ps.shape[1] if ps is not None and ps.ndim == 2 else 0)
+        if nd == 0:
+            raise ValueError("Sensitivity seeds must be 2-D arrays (rows, directions)")
+        if xs is None:
+            xs = np.zeros((m.n_states, nd))
+        if ps is None:
+            ps = np.zeros((n_all, nd))
+        if xs.shape != (m.n_states, nd) or ps.shape != (n_all, nd):
+            raise ValueError(f"Sensitivity seeds: expected shapes ({m.n_states}, {nd}) and "
+                             f"({n_all}, {nd}), got {xs.shape} and {ps.shape}")
+        if not (np.all(np.isfinite(xs)) and np.all(np.isfinite(ps))):
+            raise ValueError("Sensitivity seeds are not finite")
+        xd = np.zeros((self._kernel.n_integrated, nd))
+        xd[: m.n_states] = xs
+        dp = np.zeros((max(n_all, 1), nd))
+        dp[:n_all] = ps
+        return nd, xd, dp, tuple(f"seed{j}" for j in range(nd))
 
     def _run(self, t_end: float, *, max_steps: int, grid: FloatArray | None,
              sensitivities: Sensitivity | None, single_step: bool) -> Propagation:

@@ -1,0 +1,308 @@
+"""Closure of program control: the DT landing controller.
+
+Every control cycle the controller takes the current time t and state x(t)
+(the paper's "arbitrary current state"), re-solves the terminal conditions
+S(A) = 0 (eq. 12) together with the optimality conditions of the cost
+(eq. 13) for the program parameters A, and applies the current value of the
+program u(t, A) (eq. 10). The open-loop program so becomes a feedback law
+u = u(x, t) (eq. 8).
+
+Equations (12)-(13) are solved as the stationarity of the Lagrangian of
+min I(A) subject to S(A) = 0 (the reduced form dI/da = 0 over the parameters
+that S leaves free is the same point): Newton steps on the KKT system
+
+    [H  J^T] [dA    ]   [-dI/dA]
+    [J  0  ] [lambda] = [-S    ]
+
+with the exact Jacobian J = dS/dA and gradient dI/dA from the engine's
+forward-mode sensitivities, H the exact Hessian of the control terms of the
+cost plus the Gauss-Newton Hessian of its terminal terms, warm-started from
+the previous cycle's A (the program is written in absolute time, so the
+previous A is the right first guess).
+
+Terminal phase: the horizon never shrinks below ``terminal_floor`` seconds
+(T_eff = max(T, t + floor)), so the end stays well conditioned; because the
+terminal condition asks for a small sink rate v_touchdown at zero gear
+height, the ship keeps descending and touches down within a few seconds of T.
+A failed solve keeps the last good program (its value now, within limits)
+and is flagged in the cycle report.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from airship_sim import dynamics as dyn
+from airship_sim.scenario import Scenario
+from airship_sim.vehicle import MassProperties, drop_tank
+
+from .problem import LandingProblem, ProblemEvaluation, ProgramLayout, SynthesisWeights
+
+__all__ = ["CycleReport", "DTLandingController", "SynthesisConfig"]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class SynthesisConfig:
+    """Settings of the DT synthesis (msg_configs/synthesis.yaml)."""
+
+    layout: ProgramLayout = ProgramLayout()
+    weights: SynthesisWeights = SynthesisWeights()
+    planning_tol: float = 1e-9
+    max_iterations: int = 4          # per control cycle (warm start)
+    first_max_iterations: int = 40   # the first cycle starts cold
+    constraint_tol: float = 1e-8     # ||S||_inf at convergence [m, m/s]
+    optimality_tol: float = 1e-6     # ||dL/dA||_inf at convergence
+    terminal_floor: float = 12.0     # s: shortest horizon
+    regularisation: float = 1e-8
+    max_step: float = 2.0            # largest Newton step (scaled units)
+
+
+@dataclass
+class CycleReport:
+    """What one control cycle did."""
+
+    time: float
+    mode: str                     # SOLVED, NOT_CONVERGED, HOLD (failure), FORCED_FAILURE
+    iterations: int
+    solve_ms: float
+    constraint_norm: float
+    optimality_norm: float
+    time_to_go: float
+    landing_time: float
+    cost: float
+    evaluations: int
+    path: FloatArray = field(default_factory=lambda: np.zeros((0, 3)))
+    message: str = ""
+
+
+class DTLandingController:
+    """The closed-loop DT landing controller for a scenario.
+
+    Call it as ``controller(t, state)`` with the airship model's state
+    (:data:`airship_sim.dynamics.STATE_NAMES`); it returns the commands
+    ``{"mu_side_cmd", "lever_side_cmd", "mu_rear_cmd", "lever_rear_cmd",
+    "elevator"}`` (rad, fraction of T_max, rad), within the actuator limits.
+    ``last_report`` describes the cycle.
+    """
+
+    def __init__(self, scenario: Scenario, config: SynthesisConfig | None = None) -> None:
+        self.scenario = scenario
+        self.config = config or SynthesisConfig()
+        self.vehicle = scenario.vehicle
+        self.problem = LandingProblem(self.vehicle, self.config.layout, self.config.weights,
+                                      scenario.landing.target_distance,
+                                      tol=self.config.planning_tol)
+        self.t_land = float(scenario.landing.landing_time)
+        base = MassProperties.from_config(self.vehicle).with_heaviness(
+            scenario.initial.static_heaviness)
+        self._props = base
+        self._params0 = dyn.pack_parameters(self.vehicle, base)
+        self._drop_time: float | None = None
+        self._params_after: FloatArray | None = None
+        bd = scenario.ballast_drop
+        if bd is not None and bd.trigger == "time":
+            tank = getattr(self.vehicle.ballast, bd.tank, None)
+            if tank is not None:
+                frac = min(1.0, bd.mass / tank.mass)
+                after = drop_tank(base, tank, frac)
+                self._drop_time = bd.time
+                self._params_after = dyn.pack_parameters(self.vehicle, after)
+        self._dropped = False
+        self.wind = (scenario.wind_config.mean_ug_mps, 0.0)
+        self.a: FloatArray | None = None
+        self.last_good: FloatArray | None = None
+        self.last_report: CycleReport | None = None
+        self.reports: list[CycleReport] = []
+        self.force_failure_at: set[int] = set()  # cycle numbers whose solve fails (tests)
+        self._cycle = 0
+        lim = scenario.actuator_limits
+        self._limits = {"mu": (lim.side_swivel_min, lim.side_swivel_max),
+                        "lever": (lim.lever_min, lim.lever_max),
+                        "elevator": (-lim.elevator, lim.elevator)}
+
+    # -- the parts of one cycle ---------------------------------------------------------
+    def notify_ballast_drop(self, params_after: FloatArray | None = None) -> None:
+        """The ballast was dropped: later cycles plan with the new mass properties."""
+        self._dropped = True
+        if params_after is not None:
+            self._params_after = params_after
+
+    def _segments(self, t: float, t_eff: float) -> list[tuple[float, FloatArray]]:
+        if self._dropped and self._params_after is not None:
+            return [(t, self._params_after)]
+        if self._drop_time is not None and self._params_after is not None:
+            if t < self._drop_time < t_eff:
+                return [(t, self._params0), (self._drop_time, self._params_after)]
+            if t >= self._drop_time:
+                return [(t, self._params_after)]
+        return [(t, self._params0)]
+
+    def _initial_guess(self, state: FloatArray) -> FloatArray:
+        lay = self.config.layout
+        a = np.zeros(lay.size)
+        sl = lay.slices()
+        names = dyn.STATE_NAMES
+        a[sl["mu"].start] = state[names.index("mu_side")]
+        a[sl["lever"].start] = state[names.index("lever_side")]
+        return a
+
+    def _control_hessian(self, t: float, t_eff: float) -> FloatArray:
+        """Exact Hessian of the control terms of Phi, integrated over [t, T_eff]."""
+        lay, w = self.config.layout, self.config.weights
+        sl = lay.slices()
+        s0 = (t_eff - t) / lay.t_ref
+        h = np.zeros((lay.size, lay.size))
+        el_max = self._limits["elevator"][1]
+        rate_max = self.scenario.actuator_limits.swivel_rate
+
+        def block(c: str, weight: float, deriv: bool) -> None:
+            idx = range(sl[c].start, sl[c].stop)
+            for i_, i in enumerate(idx):
+                for j_, j in enumerate(idx):
+                    if deriv:
+                        if i_ == 0 or j_ == 0:
+                            continue
+                        pw = i_ + j_ - 2
+                        val = i_ * j_ * s0 ** (pw + 1) / (pw + 1) / lay.t_ref ** 2
+                    else:
+                        pw = i_ + j_
+                        val = s0 ** (pw + 1) / (pw + 1)
+                    h[i, j] += 2.0 * weight * lay.t_ref * val
+
+        block("lever", w.lever, False)
+        block("elevator", w.elevator / el_max ** 2, False)
+        block("mu", w.swivel_rate / rate_max ** 2, True)
+        return h
+
+    def _solve(self, t: float, state: FloatArray, a0: FloatArray, max_iter: int
+               ) -> tuple[FloatArray, ProblemEvaluation, int, int, float]:
+        cfg = self.config
+        t_eff = max(self.t_land, t + cfg.terminal_floor)
+        segs = self._segments(t, t_eff)
+        fixed = {"mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0,
+                 "ug0": self.wind[0], "wg0": self.wind[1]}
+        hc = self._control_hessian(t, t_eff)
+        a = a0.copy()
+        ev = self.problem.evaluate(a, t, state, t_eff, segs, fixed)
+        n_eval = 1
+        it = 0
+        opt = math.inf
+        n = a.size
+        while True:
+            if not ev.ok:
+                break
+            jac = ev.constraint_jacobian
+            hess = hc + ev.gn_hessian + cfg.regularisation * np.eye(n)
+            kkt = np.zeros((n + 3, n + 3))
+            kkt[:n, :n] = hess
+            kkt[:n, n:] = jac.T
+            kkt[n:, :n] = jac
+            rhs = -np.concatenate([ev.cost_gradient, ev.constraints])
+            try:
+                sol = np.linalg.solve(kkt, rhs)
+            except np.linalg.LinAlgError:
+                sol = np.linalg.lstsq(kkt, rhs, rcond=None)[0]
+            lam = sol[n:]
+            opt = float(np.max(np.abs(ev.cost_gradient + jac.T @ lam)))
+            s_norm = float(np.max(np.abs(ev.constraints)))
+            if s_norm <= cfg.constraint_tol and opt <= cfg.optimality_tol:
+                break
+            if it >= max_iter:
+                break
+            step = sol[:n]
+            big = float(np.max(np.abs(step)))
+            if big > cfg.max_step:
+                step *= cfg.max_step / big
+            # backtracking on the constraint violation plus cost (l1 merit)
+            rho = 10.0 * (1.0 + float(np.max(np.abs(lam))))
+            merit0 = ev.cost + rho * float(np.sum(np.abs(ev.constraints)))
+            accepted = False
+            alpha = 1.0
+            for _ in range(4):
+                trial = self.problem.evaluate(a + alpha * step, t, state, t_eff, segs, fixed)
+                n_eval += 1
+                if trial.ok:
+                    merit = trial.cost + rho * float(np.sum(np.abs(trial.constraints)))
+                    if merit <= merit0 or alpha < 0.2:
+                        accepted = True
+                        break
+                alpha *= 0.5
+            it += 1
+            if not accepted:
+                break
+            a = a + alpha * step
+            ev = trial
+        return a, ev, it, n_eval, opt
+
+    # -- the control law ------------------------------------------------------------------
+    def commands(self, t: float, state: Any) -> dict[str, float]:
+        """Re-solve (12)-(13) from (t, state) and return the current commands."""
+        x = np.asarray(state, dtype=float)
+        cfg = self.config
+        t0 = time.perf_counter()
+        self._cycle += 1
+        t_eff = max(self.t_land, t + cfg.terminal_floor)
+        first = self.a is None
+        a0 = self._initial_guess(x) if self.a is None else self.a
+        mode = "SOLVED"
+        message = ""
+        try:
+            if self._cycle in self.force_failure_at:
+                raise FloatingPointError("forced solver failure (test hook)")
+            if not np.all(np.isfinite(x)):
+                raise ValueError("state is not finite")
+            a, ev, iters, n_eval, opt = self._solve(
+                t, x, a0, cfg.first_max_iterations if first else cfg.max_iterations)
+            s_norm = float(np.max(np.abs(ev.constraints))) if ev.ok else math.inf
+            if not ev.ok or not np.all(np.isfinite(a)):
+                raise FloatingPointError(ev.message or "planning failed")
+            if s_norm > cfg.constraint_tol or opt > cfg.optimality_tol:
+                mode = "NOT_CONVERGED"
+            self.a = a
+            if s_norm < 1.0:
+                self.last_good = a.copy()
+            cost = ev.cost
+        except (FloatingPointError, ValueError, np.linalg.LinAlgError) as exc:
+            mode = "FORCED_FAILURE" if "forced" in str(exc) else "HOLD"
+            message = str(exc)
+            a = self.last_good if self.last_good is not None else a0
+            iters, n_eval, s_norm, opt, cost = 0, 0, math.inf, math.inf, math.inf
+        solve_ms = (time.perf_counter() - t0) * 1e3
+        report = CycleReport(time=t, mode=mode, iterations=iters, solve_ms=solve_ms,
+                             constraint_norm=s_norm, optimality_norm=opt,
+                             time_to_go=t_eff - t, landing_time=t_eff, cost=cost,
+                             evaluations=n_eval, message=message)
+        self.last_report = report
+        self.reports.append(report)
+        vals = self.config.layout.evaluate(a, t, t_eff)
+        out = {}
+        for c, key in (("mu", "mu_side_cmd"), ("lever", "lever_side_cmd"),
+                       ("elevator", "elevator")):
+            lo, hi = self._limits[c]
+            out[key] = min(max(vals[c], lo), hi)
+        out["mu_rear_cmd"] = 0.0
+        out["lever_rear_cmd"] = 0.0
+        return out
+
+    def predicted_path(self, t: float, state: Any) -> FloatArray:
+        """The current program's predicted path: rows (t, x_E, altitude of the CV)."""
+        if self.a is None:
+            return np.zeros((0, 3))
+        t_eff = max(self.t_land, t + self.config.terminal_floor)
+        fixed = {"mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0,
+                 "ug0": self.wind[0], "wg0": self.wind[1]}
+        ev = self.problem.evaluate(self.a, t, np.asarray(state, dtype=float), t_eff,
+                                   self._segments(t, t_eff), fixed, with_path=True)
+        return ev.path
+
+    def with_config(self, **changes: Any) -> DTLandingController:
+        """A new controller with some settings changed."""
+        return DTLandingController(self.scenario, replace(self.config, **changes))

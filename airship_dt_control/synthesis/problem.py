@@ -1,0 +1,347 @@
+"""The landing problem in the image field: S(A) = 0 (eq. 12), I(A) (eq. 6), dI/dA.
+
+Program control (eq. 10). Over the remaining horizon the commands of the side
+swivel mu, the side thrust lever and the elevator are polynomials in the
+normalised time to go sigma = (T - t) / T_ref,
+
+    u_c(t, A_c) = sum_j a_cj sigma^j,        c in {mu, lever, elevator},
+
+an analytic family whose spectrum U(k, A) (eq. 10) the engine derives from
+the same expression. The synthesis model is the airship model (eq. 4) with
+these programs in place of its command inputs, so the program drives the real
+actuator dynamics (rate-limited swivel servo, engine lag, saturations at
+events): whatever the program asks, the predicted path is what the rate-limited
+actuators can do, and the limits are respected by construction.
+
+Terminal state (eq. 11). One propagation of the spectral model (eq. 9) over
+the horizon, split at a ballast drop into segments joined by eq. 7 (state
+continuous, mass properties stepped), gives x(T; A) and, by forward-mode
+derivatives carried on the spectra, dx(T)/dA exactly.
+
+Terminal conditions (eq. 12), hard:
+    h_gear(T) = 0               lowest gear point on the ground
+    dh/dt(T) = -v_touchdown     vertical speed near zero (a small sink so the
+                                 closed loop does not hover above the ground)
+    x_E(T) = x_target           at the set distance
+Cost (eq. 6): I = G + integral of Phi, with
+    Phi = w_lever lever^2 + w_el (elevator/el_max)^2 + w_rate (dmu/dt / rate_max)^2 + w_q q^2
+integrated spectrally (eq. 3: a quadrature state), and the terminal part
+    G = 1/2 (w_vg (dx_E/dt)^2 + w_th theta^2 + w_q q^2) at T
+(ground speed and pitch near zero: a realistic NT touchdown).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from airship_dt_control import dt
+from airship_sim import dynamics as dyn
+from airship_sim.vehicle import MassProperties, VehicleConfig
+
+__all__ = ["LandingProblem", "ProblemEvaluation", "ProgramLayout", "SynthesisWeights"]
+
+FloatArray = NDArray[np.float64]
+CHANNELS = ("mu", "lever", "elevator")
+
+
+@dataclass(frozen=True)
+class ProgramLayout:
+    """Polynomial degrees of the three command programs and the time scale.
+
+    ``t_ref`` [s] normalises the time to go; ``degrees`` per channel
+    (mu, lever, elevator).
+    """
+
+    degrees: tuple[int, int, int] = (2, 2, 1)
+    t_ref: float = 60.0
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(f"a_{c}_{j}" for c, deg in zip(CHANNELS, self.degrees, strict=True)
+                     for j in range(deg + 1))
+
+    @property
+    def size(self) -> int:
+        return sum(d + 1 for d in self.degrees)
+
+    def slices(self) -> dict[str, slice]:
+        out: dict[str, slice] = {}
+        start = 0
+        for c, deg in zip(CHANNELS, self.degrees, strict=True):
+            out[c] = slice(start, start + deg + 1)
+            start += deg + 1
+        return out
+
+    def evaluate(self, a: FloatArray, t: float, t_land: float) -> dict[str, float]:
+        """The program's commands at time t (floats): mu [rad], lever [1], elevator [rad]."""
+        sigma = (t_land - t) / self.t_ref
+        return {c: float(np.polynomial.polynomial.polyval(sigma, a[s]))
+                for c, s in self.slices().items()}
+
+    def rates(self, a: FloatArray, t: float, t_land: float) -> dict[str, float]:
+        """d/dt of the commands at time t (sigma decreases at 1/t_ref)."""
+        sigma = (t_land - t) / self.t_ref
+        out = {}
+        for c, s in self.slices().items():
+            der = np.polynomial.polynomial.polyder(a[s])
+            out[c] = -float(np.polynomial.polynomial.polyval(sigma, der)) / self.t_ref
+        return out
+
+
+@dataclass(frozen=True)
+class SynthesisWeights:
+    """Weights of the cost (eq. 6) and the touchdown sink target."""
+
+    lever: float = 1e-3
+    elevator: float = 1e-3
+    swivel_rate: float = 1e-2
+    pitch_rate: float = 10.0
+    terminal_ground_speed: float = 50.0
+    terminal_pitch: float = 200.0
+    terminal_pitch_rate: float = 2000.0
+    touchdown_sink_rate: float = 0.05  # m/s, the v_touchdown of S(A) = 0
+
+
+@dataclass
+class ProblemEvaluation:
+    """S(A), I(A) and their exact derivatives at one A."""
+
+    a: FloatArray
+    ok: bool
+    constraints: FloatArray          # S, (3,)
+    constraint_jacobian: FloatArray  # dS/dA, (3, n)
+    cost: float                      # I
+    cost_gradient: FloatArray        # dI/dA
+    gn_hessian: FloatArray           # Gauss-Newton part of d2I/dA2 (terminal terms)
+    final_state: FloatArray
+    path: FloatArray = field(default_factory=lambda: np.zeros((0, 3)))  # t, x_e, altitude
+    n_steps: int = 0
+    message: str = ""
+
+
+_MODEL_CACHE: dict[tuple[Any, ...], tuple[dt.Model, tuple[str, ...]]] = {}
+
+
+def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout,
+                    weights: SynthesisWeights) -> tuple[dt.Model, tuple[str, ...]]:
+    """The airship model driven by the program controls, with the running cost.
+
+    Inputs: the landing time T, the program coefficients A, the rear engine
+    commands and the mean wind (earth axes). Parameters: the airship's.
+    Built once per (vehicle structure, layout, weights) and cached.
+    """
+    base = dyn.build_airship_model(vehicle, touchdown_event=False)
+    key = (base.param_names, layout, weights)
+    if key in _MODEL_CACHE:
+        return _MODEL_CACHE[key]
+    slices = layout.slices()
+    names = layout.names
+    inputs = ("t_land", *names, "mu_rear_cmd", "lever_rear_cmd", "ug0", "wg0")
+    base_inputs = base.input_names
+
+    def program(u: dt.Vars, c: str, sigma: Any) -> Any:
+        coeffs = [u[n] for n in names[slices[c]]]
+        acc = coeffs[-1]
+        for a in reversed(coeffs[:-1]):
+            acc = acc * sigma + a
+        return acc
+
+    def program_rate(u: dt.Vars, c: str, sigma: Any) -> Any:
+        coeffs = [u[n] for n in names[slices[c]]]
+        if len(coeffs) == 1:
+            return 0.0 * sigma
+        acc = coeffs[-1] * (len(coeffs) - 1)
+        for j in range(len(coeffs) - 2, 0, -1):
+            acc = acc * sigma + coeffs[j] * j
+        return -acc / layout.t_ref
+
+    def commands(t: Any, u: dt.Vars) -> dict[str, Any]:
+        sigma = (u.t_land - t) * (1.0 / layout.t_ref)
+        return {"mu_side_cmd": program(u, "mu", sigma),
+                "lever_side_cmd": program(u, "lever", sigma),
+                "elevator": program(u, "elevator", sigma),
+                "mu_rear_cmd": u.mu_rear_cmd, "lever_rear_cmd": u.lever_rear_cmd,
+                "ug0": u.ug0, "ug1": 0.0, "wg0": u.wg0, "wg1": 0.0, "t_ref": 0.0,
+                "sigma": sigma}
+
+    def rhs(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
+        cmd = commands(t, u)
+        ub = dt.Vars(base_inputs, [cmd[n] for n in base_inputs])
+        return base.rhs(t, x, ub, p)
+
+    def cost(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
+        cmd = commands(t, u)
+        el = cmd["elevator"] / p.elevator_limit
+        rate = program_rate(u, "mu", cmd["sigma"]) / p.swivel_rate_limit
+        return [weights.lever * cmd["lever_side_cmd"] * cmd["lever_side_cmd"]
+                + weights.elevator * el * el + weights.swivel_rate * rate * rate
+                + weights.pitch_rate * x.q * x.q]
+
+    model = dt.Model(rhs, base.state_names, inputs, base.param_names, cost=cost,
+                     name="airship_landing_synthesis")
+    _MODEL_CACHE[key] = (model, names)
+    return model, names
+
+
+class LandingProblem:
+    """Evaluate the landing problem of one control cycle for a given A.
+
+    Parameters
+    ----------
+    vehicle:
+        The vehicle data.
+    layout, weights:
+        Program family and cost weights.
+    x_target:
+        Along-track set distance of the CV [m].
+    tol:
+        Tolerance of the planning propagations.
+    """
+
+    def __init__(self, vehicle: VehicleConfig, layout: ProgramLayout,
+                 weights: SynthesisWeights, x_target: float, tol: float = 1e-9) -> None:
+        self.vehicle = vehicle
+        self.layout = layout
+        self.weights = weights
+        self.x_target = float(x_target)
+        self.tol = tol
+        self.model, self.coeff_names = synthesis_model(vehicle, layout, weights)
+        self._ta: dt.TaylorIntegrator | None = None
+        self._i_coeff = [self.model.input_names.index(n) for n in self.coeff_names]
+        n_gear = len(vehicle.landing_gear.points)
+        self._gear = [(float(vehicle.landing_gear.points[k][0]),
+                       float(vehicle.landing_gear.points[k][1])) for k in range(n_gear)]
+
+    # -- geometry of the terminal conditions ------------------------------------------
+    def _gear_height(self, x: FloatArray, params: FloatArray) -> tuple[float, FloatArray]:
+        """Lowest gear height and its gradient in the state."""
+        names = self.model.state_names
+        iz, ith = names.index("z_e"), names.index("theta")
+        s, c = math.sin(x[ith]), math.cos(x[ith])
+        best = None
+        for xk, zk in self._gear:
+            h = -x[iz] + xk * s - zk * c
+            if best is None or h < best[0]:
+                grad = np.zeros(x.size)
+                grad[iz] = -1.0
+                grad[ith] = xk * c + zk * s
+                best = (h, grad)
+        assert best is not None
+        return best
+
+    def _kinematics(self, x: FloatArray) -> tuple[float, FloatArray, float, FloatArray]:
+        """Vertical speed dh/dt and ground speed dx_E/dt, with gradients."""
+        names = self.model.state_names
+        iu, iw, ith = names.index("u"), names.index("w"), names.index("theta")
+        u, w, th = x[iu], x[iw], x[ith]
+        s, c = math.sin(th), math.cos(th)
+        hdot = u * s - w * c
+        g_h = np.zeros(x.size)
+        g_h[iu], g_h[iw], g_h[ith] = s, -c, u * c + w * s
+        vg = u * c + w * s
+        g_v = np.zeros(x.size)
+        g_v[iu], g_v[iw], g_v[ith] = c, s, -u * s + w * c
+        return hdot, g_h, vg, g_v
+
+    # -- one evaluation ------------------------------------------------------------------
+    def evaluate(self, a: FloatArray, t0: float, x0: FloatArray, t_land: float,
+                 segments: Sequence[tuple[float, FloatArray]], fixed_inputs: dict[str, float],
+                 *, with_path: bool = False) -> ProblemEvaluation:
+        """S, I and derivatives for program A from state x0 at t0 to t_land.
+
+        ``segments``: (start time, parameter vector) of each segment of the
+        horizon, the first starting at t0 (eq. 7: the state is continuous across
+        boundaries, the parameters step).
+        """
+        m = self.model
+        n_a = self.layout.size
+        inputs = np.zeros(m.n_inputs)
+        inputs[m.input_names.index("t_land")] = t_land
+        inputs[self._i_coeff] = a
+        for k, v in fixed_inputs.items():
+            inputs[m.input_names.index(k)] = v
+        n_u, n_p = m.n_inputs, m.n_params
+        state_seed = np.zeros((m.n_states, n_a))
+        cost = 0.0
+        cost_grad = np.zeros(n_a)
+        x = np.array(x0, dtype=float)
+        path = [] if with_path else None
+        n_steps = 0
+        bounds = [s[0] for s in segments[1:]] + [t_land]
+        for (t_start, params), t_end in zip(segments, bounds, strict=True):
+            if t_end <= t_start:
+                continue
+            if self._ta is None:
+                self._ta = dt.TaylorIntegrator(m, x, time=t_start, inputs=inputs,
+                                               params=params, tol=self.tol)
+            ta = self._ta
+            ta.state = x
+            ta.time = t_start
+            ta.inputs = inputs
+            ta.params = params
+            param_seed = np.zeros((n_u + n_p, n_a))
+            param_seed[self._i_coeff, np.arange(n_a)] = 1.0
+            sens = dt.Sensitivity(state_seed=state_seed, param_seed=param_seed)
+            if with_path:
+                grid = np.linspace(t_start, t_end, max(3, int((t_end - t_start) / 2.0)))
+                res = ta.propagate_grid(grid, sensitivities=sens)
+                assert res.grid_states is not None and path is not None
+                ix, iz = m.state_names.index("x_e"), m.state_names.index("z_e")
+                path.extend((t, g[ix], -g[iz]) for t, g in zip(grid, res.grid_states,
+                                                                strict=True))
+            else:
+                res = ta.propagate_until(t_end, sensitivities=sens)
+            n_steps += res.n_steps
+            if res.outcome is not dt.Outcome.TIME_LIMIT or res.jacobian is None:
+                return ProblemEvaluation(a=a, ok=False, constraints=np.full(3, np.nan),
+                                         constraint_jacobian=np.zeros((3, n_a)),
+                                         cost=math.inf, cost_gradient=np.zeros(n_a),
+                                         gn_hessian=np.zeros((n_a, n_a)), final_state=x,
+                                         n_steps=n_steps,
+                                         message=f"planning propagation ended {res.outcome.name}")
+            x = res.state
+            state_seed = res.jacobian
+            cost += float(res.cost[0])
+            assert res.cost_jacobian is not None
+            cost_grad += res.cost_jacobian[0]
+        jx = state_seed  # dx(T)/dA
+        p_last = segments[-1][1]
+        h, g_h = self._gear_height(x, p_last)
+        hdot, g_hdot, vg, g_vg = self._kinematics(x)
+        ix, ith, iq = (m.state_names.index(n) for n in ("x_e", "theta", "q"))
+        s_vec = np.array([h, hdot + self.weights.touchdown_sink_rate, x[ix] - self.x_target])
+        g_x = np.zeros(x.size)
+        g_x[ix] = 1.0
+        js = np.vstack([g_h @ jx, g_hdot @ jx, g_x @ jx])
+        # terminal soft part G (Gauss-Newton)
+        w = self.weights
+        r = np.array([math.sqrt(w.terminal_ground_speed) * vg,
+                      math.sqrt(w.terminal_pitch) * x[ith],
+                      math.sqrt(w.terminal_pitch_rate) * x[iq]])
+        e_th = np.zeros(x.size)
+        e_th[ith] = 1.0
+        e_q = np.zeros(x.size)
+        e_q[iq] = 1.0
+        jr = np.vstack([math.sqrt(w.terminal_ground_speed) * (g_vg @ jx),
+                        math.sqrt(w.terminal_pitch) * (e_th @ jx),
+                        math.sqrt(w.terminal_pitch_rate) * (e_q @ jx)])
+        cost_total = cost + 0.5 * float(r @ r)
+        grad_total = cost_grad + jr.T @ r
+        return ProblemEvaluation(
+            a=a, ok=bool(np.all(np.isfinite(s_vec)) and math.isfinite(cost_total)),
+            constraints=s_vec, constraint_jacobian=js, cost=cost_total,
+            cost_gradient=grad_total, gn_hessian=jr.T @ jr, final_state=x,
+            path=np.array(path) if path else np.zeros((0, 3)), n_steps=n_steps)
+
+
+def segment_parameters(vehicle: VehicleConfig, props: MassProperties,
+                       field_elevation: float = 0.0, altitude: float = 0.0) -> FloatArray:
+    """The airship parameter vector of a segment with mass properties ``props``."""
+    return dyn.pack_parameters(vehicle, props, segment_altitude=altitude,
+                               field_elevation=field_elevation)

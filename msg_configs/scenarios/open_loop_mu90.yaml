@@ -1,0 +1,57 @@
+# The seed paper's open-loop landing variant with the elevator fixed:
+# thrust vector held down (mu = 90 deg, thrusting up), side pair at 35 %, elevator fixed at 0.
+# Start, target and wind as default_landing.yaml (see its comments); the swivel
+# moves from its initial 70 deg at the 5 deg/s rate limit. Thrust settings
+# (documented choice): mu = 0 at 40 % (2.9 kN forward: a faster, flatter glide,
+# the 300 kg heaviness carried partly by hull lift); mu = 90 deg at 35 % (2.6 kN
+# up, about 88 % of the 2.9 kN heaviness: a slow descent that drifts back with
+# the head wind as the forward speed decays).
+#
+name: open_loop_mu90
+vehicle: zeppelin_nt.yaml            # relative to msg_configs/
+description: "The paper's open-loop variant: thrust vector held down (mu = 90 deg, thrusting up), side pair at 35 %, elevator fixed at 0"
+initial:
+  altitude: {value: 120, unit: m}
+  airspeed: {value: 12, unit: m/s}
+  vertical_speed: {value: 0, unit: m/s, note: "positive up"}
+  pitch: {value: 0, unit: deg}
+  pitch_rate: {value: 0, unit: deg/s}
+  side_swivel: {value: 70, unit: deg}
+  rear_swivel: {value: 0, unit: deg}
+  side_lever: {value: 0.43, unit: "1"}
+  rear_lever: {value: 0.0, unit: "1"}
+  static_heaviness: {value: 300, unit: kg, source: "MODEL.md: 300 kg heavy (400 allowed)"}
+landing:
+  target_distance: {value: 1000, unit: m, note: "along-track set distance of the CV"}
+  landing_time: {value: 180, unit: s}
+  segment_boundaries: {value: [60, 120, 160], unit: s,
+                       note: "approach, deceleration, hover and final descent"}
+wind:
+  mean_speed: {value: 4, unit: m/s}
+  direction: head
+  turbulence: none
+  sample_interval: {value: 0.1, unit: s}
+  min_airspeed: {value: 1.5, unit: m/s, source: "MODEL.md: V = max(V_air, 1-2 m/s)"}
+  seed: 0
+actuator_limits:
+  side_swivel_min: {value: 0, unit: deg, source: "seed paper"}
+  side_swivel_max: {value: 120, unit: deg, source: "seed paper"}
+  rear_swivel_min: {value: 0, unit: deg}
+  rear_swivel_max: {value: 90, unit: deg}
+  swivel_rate: {value: 5, unit: deg/s, source: "seed paper"}
+  lever_min: {value: -0.5, unit: "1", source: "seed paper: -50 % reversible"}
+  lever_max: {value: 1.0, unit: "1"}
+  elevator: {value: 20, unit: deg, source: "type certificate"}
+touchdown_limits:
+  max_sink_rate: {value: 0.5, unit: m/s, source: "MODEL.md: touch down below 0.5 m/s"}
+  max_along_track_error: {value: 5, unit: m, source: "issue 4: 95 % within 5 m"}
+  max_ground_speed: {value: 1.0, unit: m/s, note: "ground crew catches the nose line"}
+  max_pitch: {value: 5, unit: deg}
+control_rate_hz: 10
+max_time: {value: 600, unit: s}
+open_loop:
+  side_swivel: {value: 90, unit: deg}
+  side_lever: {value: 0.35, unit: "1"}
+  rear_swivel: {value: 0, unit: deg}
+  rear_lever: {value: 0, unit: "1"}
+  elevator: {value: 0, unit: deg}
