@@ -28,6 +28,10 @@ setup(
     entry_points={
         "console_scripts": [
             "dt_demo = airship_dt_control.demo:main",
+            "recorder = airship_sim.ros.recorder_node:main",
+            "player = airship_sim.ros.player_node:main",
+            "bag_info = airship_sim.bag.info:main",
+            "bag_plot = airship_sim.bag.plot:main",
         ],
     },
 )

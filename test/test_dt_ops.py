@@ -87,7 +87,7 @@ def stepped():
     return ta, res
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _series(name: str, nterms: int, d_dp: bool = False) -> tuple[float, ...]:
     """Taylor coefficients in tau of op(a(t0 + tau), b(t0 + tau)) (or of its
     derivative in p) at p = P0: the function is written in sympy, evaluated in

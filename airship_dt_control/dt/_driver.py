@@ -22,7 +22,7 @@ Outcome codes (see :class:`~.integrator.Outcome`): 0 a step done,
 1 time limit reached, 2 step limit, 3 non-finite state, 4 terminal event.
 """
 
-# ruff: noqa: ANN001, ANN201, ANN202, F403, F405
+# ruff: noqa: F403
 # mypy: ignore-errors
 
 import math
@@ -204,14 +204,11 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
     """One Taylor step from (t, x). Updates x, xd, sw, lock, ev_last in place;
     records non-terminal events. Returns (code, h, terminal_event_index, n_ev)."""
     # 1. spectra; a switch locked at the previous step's end keeps its branch
-    for attempt in range(2):
+    for _attempt in range(2):
         _load_state(c, d, nd, x, xd, t)
         _jet(c, d, nd, order, sw, lock)
         # 2. step size
-        if h_fixed > 0.0:
-            h = h_fixed
-        else:
-            h = _jorba_zou(c, order)
+        h = h_fixed if h_fixed > 0.0 else _jorba_zou(c, order)
         if not (h > 0.0) or math.isnan(h):
             return 3, 0.0, -1, n_ev
         last = False
@@ -249,10 +246,9 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
         ev_sgn[e] = s0
         if EV_TERM[e] and s0 != 0.0:
             found, lo, best = _first_crossing(c, r, order, h_new, s0, EV_DIR[e])
-            if found and best <= h_new:
-                if ev_hit < 0 or best < tau_ev:
-                    ev_hit = e
-                    tau_ev = best
+            if found and best <= h_new and (ev_hit < 0 or best < tau_ev):
+                ev_hit = e
+                tau_ev = best
     if ev_hit >= 0:
         h_new = tau_ev
         sw_hit = -1

@@ -25,7 +25,6 @@ import math
 import numpy as np
 from numba import njit
 
-# ruff: noqa: ANN001, ANN201  (numba kernels: array arguments, typed by numba)
 # mypy: ignore-errors
 
 _OPTS = {"cache": True, "nogil": True, "error_model": "numpy"}
@@ -290,7 +289,8 @@ def log_d(c, d, nd, i, a, k):
 
 @njit(**_OPTS)
 def sincos(c, s_row, c_row, a, k):
-    """s = sin(a), co = cos(a) together: k s(k) = sum j a(j) co(k-j), k co(k) = -sum j a(j) s(k-j)."""
+    """s = sin(a), co = cos(a) together:
+    k s(k) = sum j a(j) co(k-j),  k co(k) = -sum j a(j) s(k-j)."""
     if k == 0:
         c[s_row, 0] = math.sin(c[a, 0])
         c[c_row, 0] = math.cos(c[a, 0])

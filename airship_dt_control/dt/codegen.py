@@ -136,15 +136,18 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
             init_lines.append(f"    c[{i}, 0] = {_lit(g.value[i])}")
             continue
         if op in ("add", "sub"):
-            emit(lv0, f"{op}(c, {i}, {a[0]}, {a[1]}, @K)", f"{op}_d(c, d, nd, {i}, {a[0]}, {a[1]}, @K)")
+            emit(lv0, f"{op}(c, {i}, {a[0]}, {a[1]}, @K)",
+                 f"{op}_d(c, d, nd, {i}, {a[0]}, {a[1]}, @K)")
         elif op == "neg":
             emit(lv0, f"neg(c, {i}, {a[0]}, @K)", f"neg_d(c, d, nd, {i}, {a[0]}, @K)")
         elif op == "mul":
             x, y = a
             if not lv0 and g.level[y] == 0:
-                emit(False, f"scale(c, {i}, {x}, {y}, @K)", f"scale_d(c, d, nd, {i}, {x}, {y}, @K)")
+                emit(False, f"scale(c, {i}, {x}, {y}, @K)",
+                     f"scale_d(c, d, nd, {i}, {x}, {y}, @K)")
             elif not lv0 and g.level[x] == 0:
-                emit(False, f"scale(c, {i}, {y}, {x}, @K)", f"scale_d(c, d, nd, {i}, {y}, {x}, @K)")
+                emit(False, f"scale(c, {i}, {y}, {x}, @K)",
+                     f"scale_d(c, d, nd, {i}, {y}, {x}, @K)")
             else:
                 emit(lv0, f"mul(c, {i}, {x}, {y}, @K)", f"mul_d(c, d, nd, {i}, {x}, {y}, @K)")
         elif op == "div":

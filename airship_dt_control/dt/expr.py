@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Union
+from typing import Any
 
 import numpy as np
 
@@ -116,7 +116,7 @@ class Graph:
         return self.op[i] == "const"
 
 
-Scalar = Union[float, int, np.floating]
+Scalar = float | int | np.floating
 
 
 def _noanalytic(what: str, instead: str) -> NonAnalyticOperationError:
@@ -220,10 +220,10 @@ class Expr:
 
     __lt__ = __le__ = __gt__ = __ge__ = _compare
 
-    def __eq__(self, other: object) -> bool:  # type: ignore[override]
+    def __eq__(self, other: object) -> bool:
         raise _noanalytic("an equality test", "compare the float evaluation instead")
 
-    def __ne__(self, other: object) -> bool:  # type: ignore[override]
+    def __ne__(self, other: object) -> bool:
         raise _noanalytic("an inequality test", "compare the float evaluation instead")
 
     __hash__ = object.__hash__

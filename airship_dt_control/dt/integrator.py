@@ -118,7 +118,7 @@ class Propagation:
         return self.outcome in (Outcome.TIME_LIMIT, Outcome.TERMINAL_EVENT, Outcome.DONE)
 
 
-def _as_vector(values: ArrayLike | None, n: int, what: str, names: Sequence[str]) -> FloatArray:
+def _as_vector(values: Any, n: int, what: str, names: Sequence[str]) -> FloatArray:
     if values is None:
         if n:
             raise ValueError(f"{what}: {n} values are needed ({list(names)})")
@@ -324,12 +324,13 @@ class TaylorIntegrator:
         if nd == 0:
             raise ValueError("Sensitivity: no state or parameter to differentiate with respect to")
         xd = np.zeros((self._kernel.n_integrated, nd))
-        for col, s in enumerate(s_idx):
-            xd[s, col] = 1.0
+        for col, si in enumerate(s_idx):
+            xd[si, col] = 1.0
         dp = np.zeros((max(len(all_p), 1), nd))
-        for col, p in enumerate(p_idx):
-            dp[p, len(s_idx) + col] = 1.0
-        names = tuple(f"x0.{m.state_names[s]}" for s in s_idx) + tuple(all_p[p] for p in p_idx)
+        for col, pi in enumerate(p_idx):
+            dp[pi, len(s_idx) + col] = 1.0
+        names = (tuple(f"x0.{m.state_names[si]}" for si in s_idx)
+                 + tuple(all_p[pi] for pi in p_idx))
         return nd, xd, dp, names
 
     def _explicit_seeds(self, sens: Sensitivity

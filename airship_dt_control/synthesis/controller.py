@@ -53,8 +53,8 @@ FloatArray = NDArray[np.float64]
 class SynthesisConfig:
     """Settings of the DT synthesis (msg_configs/synthesis.yaml)."""
 
-    layout: ProgramLayout = ProgramLayout()
-    weights: SynthesisWeights = SynthesisWeights()
+    layout: ProgramLayout = field(default_factory=ProgramLayout)
+    weights: SynthesisWeights = field(default_factory=SynthesisWeights)
     planning_tol: float = 1e-9
     max_iterations: int = 4          # per control cycle (warm start)
     first_max_iterations: int = 40   # the first cycle starts cold

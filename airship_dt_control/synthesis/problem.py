@@ -271,7 +271,7 @@ class LandingProblem:
         cost = 0.0
         cost_grad = np.zeros(n_a)
         x = np.array(x0, dtype=float)
-        path = [] if with_path else None
+        path: list[tuple[float, float, float]] | None = [] if with_path else None
         n_steps = 0
         bounds = [s[0] for s in segments[1:]] + [t_land]
         for (t_start, params), t_end in zip(segments, bounds, strict=True):

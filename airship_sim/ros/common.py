@@ -201,3 +201,84 @@ def run_node(
         executor.shutdown()
         rclpy.try_shutdown()
     return code
+
+
+# --- the project's topics and their QoS (msg_configs/topics.yaml) -----------------------------
+def config_dir() -> Any:
+    """``msg_configs/`` beside the packages (source tree), or the installed share folder."""
+    from pathlib import Path
+
+    here = Path(__file__).resolve().parents[2] / "msg_configs"
+    if here.is_dir():
+        return here
+    try:  # a colcon install: share/airship_dt_control/msg_configs
+        from ament_index_python.packages import get_package_share_directory
+
+        return Path(get_package_share_directory("airship_dt_control")) / "msg_configs"
+    except Exception:  # noqa: BLE001 - any failure: the source-tree path, reported by callers
+        return here
+
+
+_TOPICS: dict[str, dict[str, Any]] | None = None
+
+
+def topic_qos(topic: str, *, depth: int | None = None) -> QoSProfile:
+    """The QoS of one of the project's topics from msg_configs/topics.yaml (reliable, volatile,
+    depth 10 for a topic not listed); ``depth`` overrides the file's depth."""
+    import yaml
+
+    global _TOPICS
+    if _TOPICS is None:
+        try:
+            with open(config_dir() / "topics.yaml", encoding="utf-8") as f:
+                _TOPICS = dict((yaml.safe_load(f) or {}).get("topics") or {})
+        except OSError:
+            _TOPICS = {}
+    q = dict((_TOPICS.get(topic) or {}).get("qos") or {})
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=int(depth if depth is not None else q.get("depth", 10)),
+        reliability=(ReliabilityPolicy.BEST_EFFORT if q.get("reliability") == "best_effort"
+                     else ReliabilityPolicy.RELIABLE),
+        durability=(DurabilityPolicy.TRANSIENT_LOCAL if q.get("durability") == "transient_local"
+                    else DurabilityPolicy.VOLATILE),
+    )
+
+
+def steady_clock() -> Any:
+    """A steady (wall, monotonic) rclpy clock, for timers that must run whatever sim time does."""
+    from rclpy.clock import Clock, ClockType
+
+    return Clock(clock_type=ClockType.STEADY_TIME)
+
+
+def float_range(lo: float, hi: float) -> list[Any]:
+    """A ParameterDescriptor floating_point_range [lo, hi]."""
+    from rcl_interfaces.msg import FloatingPointRange
+
+    return [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)]
+
+
+def int_range(lo: int, hi: int) -> list[Any]:
+    """A ParameterDescriptor integer_range [lo, hi]."""
+    from rcl_interfaces.msg import IntegerRange
+
+    return [IntegerRange(from_value=int(lo), to_value=int(hi), step=1)]
+
+
+def check_ranges(node: Node, params: Sequence[Parameter]) -> str | None:
+    """The reason a parameter update violates its descriptor's range or a read-only flag, or
+    None. rclpy checks ranges itself on set; this also gives one clear message for overrides."""
+    for prm in params:
+        try:
+            desc = node.describe_parameter(prm.name)
+        except Exception:  # noqa: BLE001 - not declared yet: being declared now
+            continue
+        v = prm.value
+        for r in desc.floating_point_range:
+            if isinstance(v, (int, float)) and not (r.from_value <= v <= r.to_value):
+                return f"{prm.name}={v!r} outside [{r.from_value:g}, {r.to_value:g}]"
+        for r in desc.integer_range:
+            if isinstance(v, int) and not (r.from_value <= v <= r.to_value):
+                return f"{prm.name}={v!r} outside [{r.from_value}, {r.to_value}]"
+    return None

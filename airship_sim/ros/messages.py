@@ -48,18 +48,18 @@ from airship_sim.frames import (
 
 __all__ = [
     "ACTUATOR_NAMES",
+    "BODY_FRAME",
     "COMMAND_NAMES",
     "WORLD_FRAME",
-    "BODY_FRAME",
     "ActuatorCommand",
     "ActuatorState",
     "BodyState",
     "CommandLimits",
+    "actuators_from_joint_state",
+    "actuators_to_joint_state",
     "clock_msg",
     "command_from_joint_state",
     "command_to_joint_state",
-    "actuators_from_joint_state",
-    "actuators_to_joint_state",
     "diagnostic_array",
     "diagnostic_values",
     "event_from_string",
@@ -394,21 +394,20 @@ def diagnostic_values(msg: DiagnosticArray) -> dict[str, str]:
 
 def path_from_points(ns: int, points: Iterable[Sequence[float]], *,
                      frame_id: str = WORLD_FRAME) -> Path:
-    """nav_msgs/Path of predicted points (t [s], x_e [m], z_e [m, down], theta [rad]) in the
-    ENU world frame; each pose stamped with its own t."""
-    from airship_sim.frames import enu_quaternion_from_euler
-
+    """nav_msgs/Path of predicted points, rows (t [s], x_e [m], altitude h [m]) in the ENU
+    world frame (x along track, z up); each pose stamped with its own t, identity
+    orientation."""
     m = Path()
     m.header.stamp = ns_to_stamp(ns)
     m.header.frame_id = frame_id
     for pt in points:
-        t, x_e, z_e, theta = (float(v) for v in pt[:4])
+        t, x_e, h = (float(v) for v in list(pt)[:3])
+        if not (math.isfinite(t) and math.isfinite(x_e) and math.isfinite(h)):
+            continue
         ps = PoseStamped()
         ps.header.stamp = ns_to_stamp(max(s_to_ns(t), 0))
         ps.header.frame_id = frame_id
-        ps.pose.position.x, ps.pose.position.y, ps.pose.position.z = x_e, 0.0, -z_e
-        q = enu_quaternion_from_euler(0.0, theta, 0.0)
-        o = ps.pose.orientation
-        o.w, o.x, o.y, o.z = q
+        ps.pose.position.x, ps.pose.position.y, ps.pose.position.z = x_e, 0.0, h
+        ps.pose.orientation.w = 1.0
         m.poses.append(ps)
     return m
