@@ -38,8 +38,13 @@ topics:
   /airship/events:
     type: std_msgs/msg/String
     publisher: simulator
-    description: JSON text of events, e.g. {"event": "ballast_drop", "t": 12.5} or touchdown
+    description: 'JSON text of events, e.g. {"event": "ballast_drop", "t": 12.5} or touchdown'
     qos: {reliability: reliable, durability: transient_local, depth: 100}
+  /airship/sim_diagnostics:
+    type: diagnostic_msgs/msg/DiagnosticArray
+    publisher: simulator
+    description: per tick, integrator steps, clamped / ignored / timed-out commands, limits hit
+    qos: {reliability: reliable, durability: volatile, depth: 10}
   /controller/diagnostics:
     type: diagnostic_msgs/msg/DiagnosticArray
     publisher: controller

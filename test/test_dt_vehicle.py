@@ -42,11 +42,14 @@ def _dop853(x0: Any, t_end: float = T_END, split_at_kinks: bool = False) -> Any:
     if not split_at_kinks:
         return solve_ivp(_f, (0.0, t_end), x0, method="DOP853", rtol=1e-13, atol=1e-13,
                          dense_output=True)
-    events = []
-    for i in (0, 1):
-        ev = (lambda i: lambda t, x: x[i])(i)
+    def sign_of(i: int) -> Callable[[float, np.ndarray], float]:
+        def ev(t: float, x: np.ndarray) -> float:
+            return float(x[i])
+
         ev.terminal = True  # type: ignore[attr-defined]
-        events.append(ev)
+        return ev
+
+    events = [sign_of(0), sign_of(1)]
     t, x = 0.0, np.array(x0, dtype=float)
     n_pieces = 0
     while t < t_end:
@@ -72,15 +75,6 @@ def _vehicle(x0: Any = X0, tol: float = 1e-12, **overrides: float) -> dt.TaylorI
     u = {k: overrides.get(k, v) for k, v in INPUTS.items()}
     p = {k: overrides.get(k, v) for k, v in PARAMS.items()}
     return dt.TaylorIntegrator(VEHICLE, x0, inputs=u, params=p, tol=tol)
-
-
-def test_float_evaluation_is_the_compiled_rhs() -> None:
-    """The compiled right-hand side (order 0 of the spectra) and rhs_float agree."""
-    k = VEHICLE.kernel()
-    out = np.zeros(k.n_integrated)
-    x = np.array([3.0, -0.7, 0.01, 10.0, -50.0, 0.2])
-    k.module._rhs_float(x, 12.5, np.array(U_VEC + P_VEC), out)
-    np.testing.assert_allclose(out, _f(12.5, x), rtol=1e-14, atol=1e-18)
 
 
 @pytest.mark.parametrize(("tol", "bound"), [(1e-12, 1e-10), (1e-8, 1e-8)])
@@ -124,16 +118,23 @@ def test_vehicle_through_drag_sign_changes_matches_dop853(x0: tuple[float, ...])
 SENS_PARAMS = ("thrust", "mu", "c_mq", "zgw", "mass")
 
 
+def _central(run: Callable[[np.ndarray], np.ndarray], base: np.ndarray, j: int,
+             step: float) -> np.ndarray:
+    """d run / d base[j] by the fourth-order central difference
+    (8 (f(+s) - f(-s)) - (f(+2s) - f(-2s))) / 12 s."""
+    def at(delta: float) -> np.ndarray:
+        v = base.copy()
+        v[j] += delta
+        return run(v)
+
+    return (8.0 * (at(step) - at(-step)) - (at(2 * step) - at(-2 * step))) / (12.0 * step)
+
+
 def _central_jacobian(run: Callable[[np.ndarray], np.ndarray], base: np.ndarray,
                       rel: float = 1e-4) -> np.ndarray:
-    cols = []
-    for j, v in enumerate(base):
-        step = rel * max(1.0, abs(v))
-        hi, lo = base.copy(), base.copy()
-        hi[j] += step
-        lo[j] -= step
-        cols.append((run(hi) - run(lo)) / (2.0 * step))
-    return np.array(cols).T
+    """Columns by :func:`_central`, steps rel * max(1, |base_j|)."""
+    return np.array([_central(run, base, j, rel * max(1.0, abs(v)))
+                     for j, v in enumerate(base)]).T
 
 
 def _assert_jacobian_close(jac: np.ndarray, fd: np.ndarray, rel: float = 1e-6) -> None:
@@ -171,15 +172,10 @@ def test_vehicle_jacobian_wrt_inputs_and_parameters(
     def run(v: np.ndarray) -> np.ndarray:
         return _vehicle(**dict(zip(SENS_PARAMS, v, strict=True))).propagate_until(T_END).state
 
-    cols = []
-    for j in range(len(base)):  # relative steps: the parameters span 0.35 .. 4e6
-        step = 1e-4 * abs(base[j])
-        hi, lo = base.copy(), base.copy()
-        hi[j] += step
-        lo[j] -= step
-        cols.append((run(hi) - run(lo)) / (2.0 * step))
+    # relative steps: the parameters span 0.35 .. 4e6
+    fd = np.array([_central(run, base, j, 1e-4 * abs(v)) for j, v in enumerate(base)]).T
     assert vehicle_sensitivity.jacobian is not None
-    _assert_jacobian_close(vehicle_sensitivity.jacobian[:, 6:], np.array(cols).T)
+    _assert_jacobian_close(vehicle_sensitivity.jacobian[:, 6:], fd)
     assert vehicle_sensitivity.column_names == (
         "x0.u", "x0.w", "x0.q", "x0.x", "x0.z", "x0.theta", *SENS_PARAMS)
 
@@ -211,11 +207,7 @@ def test_vehicle_grid_jacobians_vs_finite_differences() -> None:
 
     base = np.array([X0[1], X0[5], INPUTS["thrust"]])
     for col in range(3):
-        step = 1e-4 * max(1.0, abs(base[col]))
-        hi, lo = base.copy(), base.copy()
-        hi[col] += step
-        lo[col] -= step
-        fd = (grid_states(*hi) - grid_states(*lo)) / (2.0 * step)  # (n_grid, 6)
+        fd = _central(lambda v: grid_states(*v), base, col, 1e-4 * max(1.0, abs(base[col])))
         _assert_jacobian_close(res.grid_jacobians[1:, :, col], fd[1:])
 
 

@@ -63,6 +63,7 @@ class SynthesisConfig:
     terminal_floor: float = 12.0     # s: shortest horizon
     regularisation: float = 1e-8
     max_step: float = 2.0            # largest Newton step (scaled units)
+    resolve_period: float = 0.0      # s between re-solves; 0: every control cycle
 
 
 @dataclass
@@ -123,6 +124,7 @@ class DTLandingController:
         self.reports: list[CycleReport] = []
         self.force_failure_at: set[int] = set()  # cycle numbers whose solve fails (tests)
         self._cycle = 0
+        self._next_solve = -math.inf
         lim = scenario.actuator_limits
         self._limits = {"mu": (lim.side_swivel_min, lim.side_swivel_max),
                         "lever": (lim.lever_min, lim.lever_max),
@@ -282,6 +284,34 @@ class DTLandingController:
                              evaluations=n_eval, message=message)
         self.last_report = report
         self.reports.append(report)
+        self.a = a if self.a is None or mode != "HOLD" else self.a
+        return self.program_commands(t) if np.all(np.isfinite(a)) else self._hold()
+
+    def _hold(self) -> dict[str, float]:
+        lo = {"mu_side_cmd": self._limits["mu"][0], "lever_side_cmd": 0.0, "elevator": 0.0}
+        return {**lo, "mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0}
+
+    def __call__(self, t: float, state: Any, info: Any = None) -> Any:
+        """The controller callable of :func:`airship_sim.simulation.simulate`."""
+        from airship_sim.simulation import Command
+
+        if info is not None and getattr(info, "ballast_dropped", False) and not self._dropped:
+            self.notify_ballast_drop()
+        due = (self.a is None or self.config.resolve_period <= 0.0
+               or t >= self._next_solve - 1e-9)
+        if due:
+            out = self.commands(t, state)
+            self._next_solve = t + self.config.resolve_period
+        else:
+            out = self.program_commands(t)
+        return Command(side_swivel=out["mu_side_cmd"], side_lever=out["lever_side_cmd"],
+                       rear_swivel=out["mu_rear_cmd"], rear_lever=out["lever_rear_cmd"],
+                       elevator=out["elevator"])
+
+    def program_commands(self, t: float) -> dict[str, float]:
+        """The current program's commands at t, without re-solving."""
+        a = self.a if self.a is not None else np.zeros(self.config.layout.size)
+        t_eff = max(self.t_land, t + self.config.terminal_floor)
         vals = self.config.layout.evaluate(a, t, t_eff)
         out = {}
         for c, key in (("mu", "mu_side_cmd"), ("lever", "lever_side_cmd"),

@@ -1,15 +1,15 @@
 # The seed paper's open-loop landing variant with the elevator fixed:
-# thrust vector held horizontal (mu = 0), side pair at 40 % forward, elevator fixed at 0.
+# thrust vector held horizontal (mu = 0), side pair at 30 % forward, elevator fixed at 6 deg (nose down).
 # Start, target and wind as default_landing.yaml (see its comments); the swivel
 # moves from its initial 70 deg at the 5 deg/s rate limit. Thrust settings
-# (documented choice): mu = 0 at 40 % (2.9 kN forward: a faster, flatter glide,
-# the 300 kg heaviness carried partly by hull lift); mu = 90 deg at 35 % (2.6 kN
+# (documented choice): mu = 0 at 30 % (2.2 kN forward) with the elevator fixed 6 deg trailing edge
+# down (a powered glide, the heaviness partly carried by hull lift); mu = 90 deg at 35 % (2.6 kN
 # up, about 88 % of the 2.9 kN heaviness: a slow descent that drifts back with
 # the head wind as the forward speed decays).
 #
 name: open_loop_mu0
 vehicle: zeppelin_nt.yaml            # relative to msg_configs/
-description: "The paper's open-loop variant: thrust vector held horizontal (mu = 0), side pair at 40 % forward, elevator fixed at 0"
+description: "The paper's open-loop variant: thrust vector held horizontal (mu = 0), side pair at 30 % forward, elevator fixed at 6 deg"
 initial:
   altitude: {value: 120, unit: m}
   airspeed: {value: 12, unit: m/s}
@@ -51,7 +51,7 @@ control_rate_hz: 10
 max_time: {value: 600, unit: s}
 open_loop:
   side_swivel: {value: 0, unit: deg}
-  side_lever: {value: 0.40, unit: "1"}
+  side_lever: {value: 0.30, unit: "1"}
   rear_swivel: {value: 0, unit: deg}
   rear_lever: {value: 0, unit: "1"}
-  elevator: {value: 0, unit: deg}
+  elevator: {value: 6, unit: deg, note: "fixed, trailing edge down (nose down)"}

@@ -1,0 +1,259 @@
+"""Controller node: the landing controller library on ROS topics, in sim time.
+
+Run: ``python -m airship_dt_control.ros.controller_node --ros-args --params-file
+msg_configs/controller.yaml [-p controller:=baseline]``.
+
+Subscribes /airship/odom (nav_msgs/Odometry), /airship/actuators (sensor_msgs/JointState),
+/airship/wind (geometry_msgs/Vector3Stamped) and /airship/events (std_msgs/String, for the
+ballast drop). When all three state topics have arrived for one stamp, the full model state is
+rebuilt (airship_sim.frames via airship_sim.ros.messages) and one controller cycle runs
+(airship_dt_control.ros.controllers); it publishes /airship/actuator_cmd (JointState stamped
+with the state's time), /controller/diagnostics (DiagnosticArray: cycle and solve time,
+iterations, residual norms, mode, time to go) and /controller/path (nav_msgs/Path, the predicted
+path when the controller gives one).
+
+A non-finite state is not given to the controller: the last good command is published for it
+(stamped with its time) and the cycle reported as ERROR. No state for ``stale_timeout_s`` of sim
+time (or ``stale_wall_s`` of wall time) is reported as STALE and the last good command is
+re-published. Runs with use_sim_time (msg_configs/controller.yaml ``/**``).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from typing import Any
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Vector3Stamped
+from nav_msgs.msg import Odometry, Path
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+
+from airship_sim.dynamics import STATE_NAMES
+from airship_sim.errors import ConfigError as SimConfigError
+from airship_sim.ros import messages as m
+from airship_sim.ros.common import (
+    ConfigError,
+    check_ranges,
+    float_range,
+    int_range,
+    run_node,
+    steady_clock,
+    topic_qos,
+)
+from airship_sim.ros.simulator_node import resolve_scenario
+from airship_sim.scenario import Scenario, load_scenario
+
+from .controllers import ControllerAdapter, build_controller, control_info
+
+NODE_NAME = "controller"
+
+
+def ballast_dropped(scenario: Scenario, t: float, altitude: float, already: bool) -> bool:
+    """Whether the scenario's ballast has dropped by (t, altitude): an event seen (``already``)
+    or the trigger condition reached (the simulator drops exactly at the crossing)."""
+    bd = scenario.ballast_drop
+    if bd is None or already:
+        return already
+    return t >= bd.time if bd.trigger == "time" else altitude <= bd.altitude
+
+
+class StatePairing:
+    """Collects odometry, actuators and wind by stamp; gives the complete set once."""
+
+    def __init__(self) -> None:
+        self._parts: dict[int, dict[str, Any]] = {}
+
+    def add(self, ns: int, kind: str, value: Any) -> dict[str, Any] | None:
+        parts = self._parts.setdefault(ns, {})
+        parts[kind] = value
+        if len(parts) == 3:
+            del self._parts[ns]
+            for old in [k for k in self._parts if k < ns]:
+                del self._parts[old]
+            return parts
+        if len(self._parts) > 50:
+            del self._parts[min(self._parts)]
+        return None
+
+
+def model_state(body: m.BodyState, act: m.ActuatorState) -> np.ndarray:
+    """The state vector (airship_sim.dynamics.STATE_NAMES order)."""
+    d = m.full_state(body, act)
+    return np.array([d[n] for n in STATE_NAMES], dtype=float)
+
+
+class ControllerNode(Node):
+    """The controller; see the module docstring."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **kwargs)
+        self.add_on_set_parameters_callback(self._validate)
+        ro = {"read_only": True}
+        self.declare_parameter("controller", "dt", ParameterDescriptor(
+            description="dt, baseline, or package.module:factory (factory(scenario))", **ro))
+        self.declare_parameter("scenario", "", ParameterDescriptor(
+            description="scenario YAML (empty: the default landing)", **ro))
+        self.declare_parameter("stale_timeout_s", 1.0, ParameterDescriptor(
+            description="no state for this long in sim time: stale [s]",
+            floating_point_range=float_range(0.01, 3600.0)))
+        self.declare_parameter("stale_wall_s", 5.0, ParameterDescriptor(
+            description="no state for this long in wall time: stale [s]",
+            floating_point_range=float_range(0.01, 3600.0)))
+        self.declare_parameter("path_every", 10, ParameterDescriptor(
+            description="publish the predicted path every n-th cycle (0: never)",
+            integer_range=int_range(0, 100000)))
+        p = self.get_parameter
+        path = resolve_scenario(str(p("scenario").value))
+        kind = str(p("controller").value)
+        try:
+            self.scenario = load_scenario(path)
+            self.adapter = ControllerAdapter(build_controller(kind, self.scenario),
+                                             path_every=int(p("path_every").value))
+        except (SimConfigError, OSError, ValueError) as exc:
+            raise ConfigError(f"controller {kind!r}, scenario {path}: {exc}") from None
+        self.kind = kind
+        self.period_ns = int(round(1e9 / self.scenario.control_rate_hz))
+        ini = self.scenario.initial
+        self.last_good = m.ActuatorCommand(ini.side_swivel, ini.side_lever, ini.rear_swivel,
+                                           ini.rear_lever, 0.0)
+        self.dropped = False
+        self.cycles = 0
+        self.held = 0
+        self.last_state_ns: int | None = None
+        self._last_state_wall = time.monotonic()
+        self._stale_reported = False
+        self._pairing = StatePairing()
+
+        q = topic_qos
+        self.pub_cmd = self.create_publisher(JointState, "/airship/actuator_cmd",
+                                             q("/airship/actuator_cmd"))
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/controller/diagnostics",
+                                              q("/controller/diagnostics"))
+        self.pub_path = self.create_publisher(Path, "/controller/path", q("/controller/path"))
+        self.create_subscription(Odometry, "/airship/odom", self._on_odom,
+                                 q("/airship/odom", depth=100))
+        self.create_subscription(JointState, "/airship/actuators", self._on_actuators,
+                                 q("/airship/actuators", depth=100))
+        self.create_subscription(Vector3Stamped, "/airship/wind", self._on_wind,
+                                 q("/airship/wind", depth=100))
+        self.create_subscription(String, "/airship/events", self._on_event,
+                                 q("/airship/events"))
+        self._stale_timer = self.create_timer(0.2, self._check_stale, clock=steady_clock())
+        self.get_logger().info(f"controller {kind} for scenario {self.scenario.name}")
+
+    def _validate(self, params: list[Parameter]) -> SetParametersResult:
+        reason = check_ranges(self, params)
+        return SetParametersResult(successful=reason is None, reason=reason or "")
+
+    # -- inputs -----------------------------------------------------------------------------------
+    def _on_odom(self, msg: Odometry) -> None:
+        ns, body = m.state_from_odometry(msg)
+        self._add(ns, "odom", body)
+
+    def _on_actuators(self, msg: JointState) -> None:
+        try:
+            ns, act = m.actuators_from_joint_state(msg)
+        except ValueError as exc:
+            self._diagnose(m.stamp_to_ns(msg.header.stamp), m.ERROR, str(exc), {})
+            return
+        self._add(ns, "act", act)
+
+    def _on_wind(self, msg: Vector3Stamped) -> None:
+        ns, ug, wg = m.wind_from_vector3(msg)
+        self._add(ns, "wind", (ug, wg))
+
+    def _on_event(self, msg: String) -> None:
+        try:
+            ev = m.event_from_string(msg)
+        except ValueError:
+            return
+        if ev.get("event") == "ballast_drop":
+            self.dropped = True
+
+    def _add(self, ns: int, kind: str, value: Any) -> None:
+        parts = self._pairing.add(ns, kind, value)
+        if parts is not None:
+            self._cycle(ns, parts["odom"], parts["act"], parts["wind"])
+
+    # -- one cycle ----------------------------------------------------------------------------------
+    def _cycle(self, ns: int, body: m.BodyState, act: m.ActuatorState,
+               wind: tuple[float, float]) -> None:
+        self.last_state_ns = ns
+        self._last_state_wall = time.monotonic()
+        self._stale_reported = False
+        t = ns * 1e-9
+        if not (body.finite() and act.finite() and all(math.isfinite(v) for v in wind)):
+            self.held += 1
+            self.pub_cmd.publish(m.command_to_joint_state(ns, self.last_good))
+            self._diagnose(ns, m.ERROR, "state not finite: holding the last good command",
+                           {"held_commands": self.held})
+            return
+        x = model_state(body, act)
+        self.dropped = ballast_dropped(self.scenario, t, -body.z_e, self.dropped)
+        info = control_info(self.scenario, t, int(round(ns / self.period_ns)), self.dropped,
+                            wind[0], wind[1])
+        try:
+            res = self.adapter(t, x, info)
+        except Exception as exc:  # noqa: BLE001 - a controller failure must not stop the node
+            self.held += 1
+            self.pub_cmd.publish(m.command_to_joint_state(ns, self.last_good))
+            self._diagnose(ns, m.ERROR, f"controller failed: {exc}: holding the last command",
+                           {"held_commands": self.held})
+            return
+        cmd = res.command
+        level, text = m.OK, res.mode
+        if not cmd.finite():
+            self.held += 1
+            cmd, level, text = self.last_good, m.ERROR, "non-finite command: holding"
+        else:
+            self.last_good = cmd
+        self.cycles += 1
+        self.pub_cmd.publish(m.command_to_joint_state(ns, cmd))
+        values: dict[str, Any] = {"t_s": t, "cycle": self.cycles, "cycle_ms": res.cycle_ms,
+                                  "controller": self.kind, "held_commands": self.held,
+                                  "ballast_dropped": self.dropped, **res.values}
+        values.setdefault("mode", res.mode)
+        if level == m.OK and res.mode not in ("OK", "SOLVED"):
+            level = m.WARN
+        self._diagnose(ns, level, text, values)
+        if res.path is not None:
+            self.pub_path.publish(m.path_from_points(ns, res.path))
+
+    def _diagnose(self, ns: int, level: int, text: str, values: dict[str, Any]) -> None:
+        self.pub_diag.publish(m.diagnostic_array(ns, "controller", level, text, values))
+
+    def _check_stale(self) -> None:
+        if self.last_state_ns is None:
+            return
+        now_ns = self.get_clock().now().nanoseconds
+        sim_gap = (now_ns - self.last_state_ns) * 1e-9
+        wall_gap = time.monotonic() - self._last_state_wall
+        p = self.get_parameter
+        if sim_gap > float(p("stale_timeout_s").value) or \
+                wall_gap > float(p("stale_wall_s").value):
+            if not self._stale_reported:
+                self.get_logger().warning(f"state stale: {sim_gap:.2f} s sim, {wall_gap:.2f} s "
+                                          f"wall since the last; holding the last command")
+            self._stale_reported = True
+            self.held += 1
+            self.pub_cmd.publish(m.command_to_joint_state(self.last_state_ns, self.last_good))
+            self._diagnose(max(now_ns, self.last_state_ns), m.STALE,
+                           "state stale: holding the last good command",
+                           {"sim_gap_s": sim_gap, "wall_gap_s": wall_gap,
+                            "held_commands": self.held})
+
+
+def main(args: list[str] | None = None) -> int:
+    """Console script ``airship_controller``: run the controller node; exit 0 when clean."""
+    return run_node(lambda: ControllerNode(), args, prog="controller")
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,156 @@
+"""Scenario YAML: the shipped files load; every kind of mistake is a clear ConfigError
+and a non-zero exit from the command lines, with nothing written."""
+
+from __future__ import annotations
+
+import copy
+import math
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from airship_sim import figures, scenario
+from airship_sim.config import load_yaml_file
+from airship_sim.errors import ConfigError
+from airship_sim.scenario import default_scenario_path, load_scenario, scenario_dir
+
+SHIPPED = sorted(scenario_dir().glob("*.yaml"))
+
+
+@pytest.fixture(scope="module")
+def raw() -> dict[str, Any]:
+    return load_yaml_file(scenario_dir() / "turbulent_landing.yaml")
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+def test_shipped_scenarios_load(path: Path) -> None:
+    sc = load_scenario(path)
+    assert sc.landing.landing_time <= sc.max_time
+    assert sc.wind_config.mean_speed_mps >= 0.0
+
+
+def test_default_landing_is_realistic() -> None:
+    sc = load_scenario(default_scenario_path())
+    assert 100.0 <= sc.initial.altitude <= 150.0
+    assert 10.0 <= sc.initial.airspeed <= 15.0
+    assert sc.wind.direction == "head" and 3.0 <= sc.wind.mean_speed <= 5.0
+    assert 800.0 <= sc.landing.target_distance <= 1200.0
+    gear_z = max(z for _, z in sc.vehicle.landing_gear.points)
+    mean_sink = (sc.initial.altitude - gear_z) / sc.landing.landing_time
+    assert 0.5 <= mean_sink <= 1.5
+    assert sc.touchdown_limits.max_sink_rate == pytest.approx(0.5)
+    assert sc.actuator_limits.side_swivel_max == pytest.approx(math.radians(120.0))
+
+
+def test_turbulent_landing_sections(raw: dict[str, Any]) -> None:
+    sc = load_scenario(scenario_dir() / "turbulent_landing.yaml")
+    assert sc.wind_config.turbulence.w20_kt == 15.0
+    assert len(sc.wind.gusts) == 1 and sc.wind.gusts[0].axis == "w"
+    assert sc.ballast_drop is not None and sc.ballast_drop.trigger == "altitude"
+    assert sc.ballast_drop.mass == 200.0 and sc.ballast_drop.tank == "main_tank"
+    assert sc.landing.segment_boundaries == (60.0, 120.0, 160.0)
+
+
+Edit = Callable[[dict[str, Any]], None]
+
+
+def _set(path: str, value: Any) -> Edit:
+    def edit(d: dict[str, Any]) -> None:
+        keys = path.split(".")
+        for k in keys[:-1]:
+            d = d[k]
+        d[keys[-1]] = value
+    return edit
+
+
+def _del(path: str) -> Edit:
+    def edit(d: dict[str, Any]) -> None:
+        keys = path.split(".")
+        for k in keys[:-1]:
+            d = d[k]
+        del d[keys[-1]]
+    return edit
+
+
+MISTAKES: list[tuple[str, Edit, str, str]] = [
+    ("missing key", _del("initial.altitude"), "initial.altitude", "missing key"),
+    ("unknown key", _set("initial.colour", 1), "initial.colour", "unknown key"),
+    ("unknown top key", _set("extra", 1), "extra", "unknown key"),
+    ("wrong unit", _set("initial.altitude.unit", "s"), "initial.altitude.unit",
+     "expected a unit of m"),
+    ("out of range", _set("initial.altitude.value", -5), "initial.altitude.value",
+     "expected a value"),
+    ("not a number", _set("initial.airspeed.value", "fast"), "initial.airspeed.value",
+     "finite number"),
+    ("bad choice", _set("wind.turbulence", "violent"), "wind.turbulence", "expected one of"),
+    ("bad direction", _set("wind.direction", "cross"), "wind.direction", "expected one of"),
+    ("bad gust axis", _set("wind.gusts", [{"start": {"value": 1, "unit": "s"},
+                                           "ramp": {"value": 1, "unit": "s"},
+                                           "amplitude": {"value": 1, "unit": "m/s"},
+                                           "axis": "v"}]), "wind.gusts[0].axis",
+     "expected one of"),
+    ("gusts not a list", _set("wind.gusts", 3), "wind.gusts", "list of gusts"),
+    ("bad boundaries", _set("landing.segment_boundaries", {"value": [100, 50], "unit": "s"}),
+     "landing.segment_boundaries.value[1]", "increasing"),
+    ("boundary after T", _set("landing.segment_boundaries", {"value": [500], "unit": "s"}),
+     "landing.segment_boundaries.value[0]", "inside"),
+    ("swivel beyond vehicle", _set("actuator_limits.side_swivel_max.value", 150),
+     "actuator_limits.side_swivel_max", "within the vehicle"),
+    ("rate beyond vehicle", _set("actuator_limits.swivel_rate.value", 10),
+     "actuator_limits.swivel_rate", "at most"),
+    ("elevator beyond vehicle", _set("actuator_limits.elevator.value", 30),
+     "actuator_limits.elevator", "at most"),
+    ("ballast too heavy", _set("ballast_drop.mass.value", 900), "ballast_drop.mass.value",
+     "at most"),
+    ("bad tank", _set("ballast_drop.tank", "bucket"), "ballast_drop.tank", "expected one of"),
+    ("bad trigger", _set("ballast_drop.trigger", "whim"), "ballast_drop.trigger",
+     "expected one of"),
+    ("drop above start", _set("ballast_drop.altitude.value", 500),
+     "ballast_drop.altitude.value", "below the start"),
+    ("control rate", _set("control_rate_hz", 0), "control_rate_hz", "integer"),
+    ("max_time below T", _set("max_time.value", 10), "max_time.value", "at least"),
+    ("missing vehicle", _set("vehicle", "nowhere.yaml"), "vehicle", "does not load"),
+]
+
+
+@pytest.mark.parametrize(("what", "edit", "key", "expected"), MISTAKES,
+                         ids=[m[0] for m in MISTAKES])
+def test_every_mistake_names_file_key_and_expectation(
+        tmp_path: Path, raw: dict[str, Any], what: str, edit: Edit, key: str,
+        expected: str, capsys: pytest.CaptureFixture[str]) -> None:
+    data = copy.deepcopy(raw)
+    edit(data)
+    sub = tmp_path / "scenarios"
+    sub.mkdir()
+    (tmp_path / "zeppelin_nt.yaml").write_text(
+        (scenario_dir().parent / "zeppelin_nt.yaml").read_text(encoding="utf-8"),
+        encoding="utf-8")
+    path = sub / "bad.yaml"
+    path.write_text(yaml.safe_dump(data), encoding="utf-8")
+    with pytest.raises(ConfigError) as info:
+        load_scenario(path)
+    err = info.value
+    assert err.file == str(path) and err.key == key, str(err)
+    assert expected in err.expected, str(err)
+    # the command lines: exit code 2, the message, no traceback, nothing written
+    assert scenario.main([str(path)]) == 2
+    out = tmp_path / "figs"
+    assert figures.main(["open-loop", "--out", str(out), "--scenario", str(path)]) == 2
+    captured = capsys.readouterr()
+    assert str(path) in captured.err and "Traceback" not in captured.err
+    assert not out.exists()
+
+
+def test_unreadable_and_non_mapping_files(tmp_path: Path) -> None:
+    with pytest.raises(ConfigError, match="cannot read"):
+        load_scenario(tmp_path / "absent.yaml")
+    bad = tmp_path / "list.yaml"
+    bad.write_text("- 1\n- 2\n", encoding="utf-8")
+    with pytest.raises(ConfigError, match="mapping at the top level"):
+        load_scenario(bad)
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("a: [1, 2\n", encoding="utf-8")
+    assert scenario.main([str(broken)]) == 2
