@@ -54,6 +54,9 @@ class Outcome(IntEnum):
     NON_FINITE = 3      #: the next state would not be finite (divergence); state kept
     TERMINAL_EVENT = 4  #: a terminal event fired; the state is at its zero
 
+    def __str__(self) -> str:
+        return f"Outcome.{self.name}"
+
 
 def taylor_order(tol: float) -> int:
     """Order of the Jorba-Zou rule for tolerance tol: ceil(-ln(tol)/2 + 1)."""

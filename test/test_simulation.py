@@ -1,0 +1,152 @@
+"""The tick-driven simulator: ballast drop (eq. 7), touchdown event, limits, the
+closed-loop API, and accuracy against scipy DOP853 (DT) and RK4's 4th order."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from airship_sim.scenario import BallastDropConfig, Scenario, load_scenario, scenario_dir
+from airship_sim.simulation import (
+    IDX,
+    AirshipSimulator,
+    Command,
+    ControlInfo,
+    simulate,
+)
+from airship_sim.vehicle import MassProperties, drop_tank
+
+
+@pytest.fixture(scope="module")
+def descent() -> Scenario:
+    return load_scenario(scenario_dir() / "landing_descent_600s.yaml")
+
+
+@pytest.fixture(scope="module")
+def mu90() -> Scenario:
+    return load_scenario(scenario_dir() / "open_loop_mu90.yaml")
+
+
+def _err(x: np.ndarray, ref: np.ndarray) -> float:
+    return float(np.max(np.abs(x - ref) / np.maximum(np.abs(ref), 1.0)))
+
+
+def test_ballast_drop_at_altitude_crossing(descent: Scenario) -> None:
+    res = simulate(descent)
+    drops = [e for e in res.events if e.name == "ballast_drop"]
+    assert len(drops) == 1
+    ev = drops[0]
+    bd = descent.ballast_drop
+    assert bd is not None
+    # located on the series: the CV is exactly at the drop altitude
+    assert -ev.state[IDX["z_e"]] == pytest.approx(bd.altitude, abs=1e-9)
+    i = int(np.flatnonzero(res.t == ev.time)[0])
+    assert np.all(-res.series("z_e")[:i] > bd.altitude)
+    # the ship was sinking and climbs afterwards (less heavy, same thrust)
+    h = -res.series("z_e")
+    t = res.t
+    sink_before = (h[i] - h[i - 30]) / (t[i] - t[i - 30])
+    rise_after = (h[-1] - h[i + 100]) / (t[-1] - t[i + 100])
+    assert sink_before < -0.2 and rise_after > 0.1
+    assert h[-1] > bd.altitude + 20.0
+
+
+def test_ballast_drop_steps_mass_cg_inertia_velocities_continuous(descent: Scenario) -> None:
+    sc = dataclasses.replace(descent, ballast_drop=BallastDropConfig(
+        trigger="time", tank="main_tank", mass=350.0, time=20.5))
+    sim = AirshipSimulator(sc)
+    before = sim.mass
+    cmd = Command(side_swivel=math.pi / 2, side_lever=0.33)
+    step = sim.advance(20.0, cmd)
+    assert not step.events and sim.mass == before
+    x_before = step.state
+    step = sim.advance(21.0, cmd)
+    assert [e.name for e in step.events] == ["ballast_drop"]
+    ev = step.events[0]
+    assert ev.time == pytest.approx(20.5, abs=1e-12)
+    expected = drop_tank(before, sc.vehicle.ballast.main_tank, 0.5)
+    assert sim.mass == expected
+    assert sim.mass.mass == pytest.approx(before.mass - 350.0)
+    tank = sc.vehicle.ballast.main_tank
+    assert sim.mass.cg_z == pytest.approx((before.mass * before.cg_z
+                                           - 350.0 * tank.position[1]) / sim.mass.mass)
+    assert sim.mass.inertia_cv == pytest.approx(
+        before.inertia_cv - 350.0 * (tank.position[0] ** 2 + tank.position[1] ** 2))
+    # the parameter vector carries the new mass; the state is continuous at the drop
+    names = sim._names
+    assert sim.params[names.index("mass")] == pytest.approx(expected.mass)
+    ref = AirshipSimulator(dataclasses.replace(sc, ballast_drop=None))
+    ref.advance(20.0, cmd)
+    x_nodrop = ref.advance(20.5, cmd).state
+    np.testing.assert_allclose(ev.state, x_nodrop, rtol=1e-10, atol=1e-10)
+    assert np.all(np.isfinite(x_before))
+
+
+def test_touchdown_event_on_the_gear_height(mu90: Scenario) -> None:
+    res = simulate(mu90)
+    assert res.outcome == "touchdown" and res.events[-1].name == "touchdown"
+    sim = AirshipSimulator(mu90)
+    x = res.final_state
+    assert sim._backend.gear_height(x, sim.params) == pytest.approx(0.0, abs=1e-9)
+    assert np.all(-res.series("z_e")[:-1] > 7.0)
+    td = res.touchdown
+    assert td is not None and td.time == pytest.approx(res.t[-1])
+    assert td.sink_rate > 0.5 and not td.within_limits and "sink_rate" in td.violations
+    ref = simulate(mu90, integrator="dop853", rtol=1e-13, atol=1e-13, record=False)
+    assert td.time == pytest.approx(ref.t[-1], abs=1e-6)
+    assert _err(x, ref.final_state) < 1e-8
+
+
+def test_controller_is_called_at_the_control_rate_and_limits_reported(
+        mu90: Scenario) -> None:
+    calls: list[float] = []
+
+    def ctrl(t: float, state: np.ndarray, info: ControlInfo) -> Command:
+        calls.append(t)
+        assert info.time_to_go == pytest.approx(mu90.landing.landing_time - t)
+        return Command(side_swivel=math.radians(150.0), side_lever=1.5, elevator=0.5)
+
+    res = simulate(mu90, ctrl, max_time=30.0)
+    assert res.outcome == "time_limit"
+    np.testing.assert_allclose(np.diff(calls), 0.1, atol=1e-12)
+    assert len(calls) == 300
+    assert {"command_clamped", "thrust_at_limit", "elevator_at_limit",
+            "swivel_rate_limited", "swivel_at_limit"} <= res.limits_hit
+    assert res.commands[-1, 0] == pytest.approx(math.radians(120.0))
+    assert res.states.shape == (len(res.t), 10) and res.wind.shape == (len(res.t), 2)
+
+
+def test_dt_matches_dop853_on_the_600s_landing_like_run(descent: Scenario) -> None:
+    ref = simulate(descent, integrator="dop853", rtol=1e-13, atol=1e-13, record=False)
+    res = simulate(descent, integrator="dt", tol=1e-12, record=False)
+    assert res.outcome == ref.outcome == "time_limit" and res.t[-1] == 600.0
+    assert [e.name for e in res.events] == [e.name for e in ref.events] == ["ballast_drop"]
+    assert res.events[0].time == pytest.approx(ref.events[0].time, abs=1e-8)
+    err = _err(res.final_state, ref.final_state)
+    assert 0.0 < err < 1e-9
+
+
+def test_rk4_converges_at_fourth_order(descent: Scenario) -> None:
+    ref = simulate(descent, integrator="dop853", rtol=1e-13, atol=1e-13, max_time=100.0,
+                   record=False).final_state
+    errs = [_err(simulate(descent, integrator="rk4", rk4_step=1.0 / n, max_time=100.0,
+                          record=False).final_state, ref) for n in (2, 4, 8)]
+    orders = [math.log2(errs[i] / errs[i + 1]) for i in range(2)]
+    assert all(3.7 < p < 4.4 for p in orders), (errs, orders)
+    dt_err = _err(simulate(descent, max_time=100.0, record=False).final_state, ref)
+    assert dt_err < 1e-10
+
+
+def test_reset_and_bad_use(mu90: Scenario) -> None:
+    sim = AirshipSimulator(mu90)
+    with pytest.raises(ValueError, match="t_next"):
+        sim.advance(0.0, Command())
+    sim.advance(0.1, Command())
+    first = sim.reset()
+    assert first.t == 0.0 and sim.mass == MassProperties.from_config(
+        mu90.vehicle).with_heaviness(mu90.initial.static_heaviness)
+    with pytest.raises(ValueError, match="integrator"):
+        AirshipSimulator(mu90, integrator="euler")
