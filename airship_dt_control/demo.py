@@ -32,7 +32,7 @@ def main(argv: list[str] | None = None) -> int:
     def energy(x: np.ndarray) -> float:
         return 0.5 * (x[2] ** 2 + x[3] ** 2) - 1.0 / math.hypot(x[0], x[1])
 
-    print("Kepler, e = 0.5, 10 orbits at tol 1e-15 (order %d):" % ta.order)
+    print(f"Kepler, e = 0.5, 10 orbits at tol 1e-15 (order {ta.order}):")
     print(f"  outcome {res.outcome.name}, {res.n_steps} steps, {wall * 1e3:.1f} ms "
           f"(first call includes loading the kernel)")
     print(f"  energy drift {energy(res.state) - energy(np.array(x0)):.2e}, periapsis passages "
