@@ -7,9 +7,10 @@ Measured in one process (times are best of N with time.perf_counter):
   ``_propagate`` alone;
 * fixed-step RK4 compiled the same way (the kernel module's ``_rk4_propagate``
   on the same generated right-hand side), its step count found by bisection
-  so that its final-state error is at most max(DT error, target) (the same
-  accuracy as DT, or the target 1e-12 / 1e-8 when DT is more accurate than
-  that: the comparison never asks more of RK4 than of DT);
+  so that its final-state error is at most the DT error (``dt_vs_rk4_at_*``:
+  the same final-state accuracy), and also at most max(DT error, target)
+  (``dt_vs_rk4_lenient_at_*``: never more accuracy than the target 1e-12 /
+  1e-8 is asked of RK4);
 * scipy DOP853 at rtol = atol = 1e-12 on the float evaluation of the model
   (``Model.rhs_float``, plain Python);
 * batch throughput (``propagate_batch`` of 1000 trajectories);
@@ -167,7 +168,8 @@ def _rk4_matching(v: _Vehicle, target_error: float, repeats: int) -> dict[str, A
 
     def err(n: int) -> float:
         if n not in errors:
-            errors[n] = v.error(v.rk4(n))
+            e = v.error(v.rk4(n))
+            errors[n] = e if np.isfinite(e) else float("inf")  # RK4 unstable at that h
         return errors[n]
 
     while err(n_hi) > target_error:
@@ -205,8 +207,13 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
     rows: list[tuple[str, str, str]] = []
     for tol, target in ((1e-12, 1e-12), (1e-8, 1e-8)):
         d = _dt_run(v, tol, repeats)
-        r = _rk4_matching(v, max(d["error"], target), repeats)
+        # the same final-state accuracy as DT; and, more lenient to RK4, the
+        # target accuracy when DT is more accurate than its target
+        r = _rk4_matching(v, d["error"], repeats)
+        r_t = _rk4_matching(v, max(d["error"], target), repeats)
         key = f"{tol:.0e}".replace("e-0", "e-")
+        out[f"dt_vs_rk4_lenient_at_{key}"] = r_t["seconds"] / d["seconds"]
+        out[f"rk4_lenient_steps_at_{key}"] = r_t["n_steps"]
         out[f"dt_ms_at_{key}"] = d["seconds"] * 1e3
         out[f"dt_kernel_ms_at_{key}"] = d["kernel_seconds"] * 1e3
         out[f"dt_error_at_{key}"] = d["error"]
@@ -222,6 +229,9 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
             (f"RK4 compiled, err <= {r['target_error']:.1e}", f"{r['seconds'] * 1e3:.4f} ms",
              f"err {r['error']:.2e}, {r['n_steps']} steps; "
              f"{out[f'dt_vs_rk4_at_{key}']:.1f}x DT"),
+            (f"RK4 compiled, err <= {r_t['target_error']:.1e}", f"{r_t['seconds'] * 1e3:.4f} ms",
+             f"err {r_t['error']:.2e}, {r_t['n_steps']} steps; "
+             f"{out[f'dt_vs_rk4_lenient_at_{key}']:.1f}x DT (lenient: max(DT err, {target:g}))"),
         ]
 
     # scipy DOP853 at rtol = atol = 1e-12 on the plain-Python float model
@@ -263,8 +273,19 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
         ta.state, ta.time = v.x0, 0.0
         ta.propagate_until(T_END, sensitivities=sens)
 
+    sens_p = dt.Sensitivity(params=SENS_PARAMS)
+
+    def params_only() -> None:
+        ta.state, ta.time = v.x0, 0.0
+        ta.propagate_until(T_END, sensitivities=sens_p)
+
     plain_s = _best(plain, repeats, min_time=0.3)
     sens_s = _best(with_sens, repeats, min_time=0.3)
+    sens_p_s = _best(params_only, repeats, min_time=0.3)
+    out["sensitivity_cost_params_only"] = sens_p_s / plain_s
+    rows.append((f"sensitivities, {len(SENS_PARAMS)} parameters only",
+                 f"{sens_p_s * 1e3:.4f} ms",
+                 f"{out['sensitivity_cost_params_only']:.2f} propagations"))
     n_dirs = v.model.n_states + len(SENS_PARAMS)
     out["sensitivity_cost_in_propagations"] = sens_s / plain_s
     out["sensitivity_directions"] = n_dirs

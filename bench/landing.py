@@ -61,8 +61,17 @@ def bench_landing(repeats: int = 5, verbose: bool = True) -> dict[str, float]:
     _, ref_fn = run("dop853", rtol=1e-13, atol=1e-13)
     x_ref = ref_fn()
 
-    def err(x: np.ndarray) -> float:
-        return float(np.max(np.abs(x - x_ref) / np.maximum(np.abs(x_ref), 1.0)))
+    # DOP853 at 1e-13 is itself only good to about 1e-11 on this run (its error grows
+    # over 600 s and at the kinks it steps across), so the 1e-12 level is measured
+    # against the DT at tol 1e-16 (order 20); the two references are compared below.
+    _, hi_fn = run("dt", tol=1e-16)
+    x_hi = hi_fn()
+
+    def err(x: np.ndarray, ref: np.ndarray | None = None) -> float:
+        r = x_ref if ref is None else ref
+        return float(np.max(np.abs(x - r) / np.maximum(np.abs(r), 1.0)))
+
+    ref_gap = err(x_hi)
 
     rows: list[tuple[str, float, float]] = []
     _, dt12 = run("dt", tol=1e-12)
@@ -78,13 +87,13 @@ def bench_landing(repeats: int = 5, verbose: bool = True) -> dict[str, float]:
             break
     rows.append((f"DT tol {tol8:g} (1e-8)", e_dt8, t_dt8))
 
-    def rk4_for(target: float) -> tuple[int, float, float]:
+    def rk4_for(target: float, ref: np.ndarray) -> tuple[int, float, float]:
         def e_of(n: int) -> float:
-            return err(run("rk4", rk4_step=tick / n)[1]())
+            return err(run("rk4", rk4_step=tick / n)[1](), ref)
         lo, hi = 0, 1
         while e_of(hi) > target:
             lo, hi = hi, hi * 2
-            if hi > 1 << 14:
+            if hi > 1 << 12:
                 raise RuntimeError(f"RK4 does not reach {target:g}")
         while hi - lo > 1:
             mid = (lo + hi) // 2
@@ -93,12 +102,13 @@ def bench_landing(repeats: int = 5, verbose: bool = True) -> dict[str, float]:
             else:
                 lo = mid
         _, fn = run("rk4", rk4_step=tick / hi)
-        return hi, err(fn()), _best(fn, repeats)
+        return hi, err(fn(), ref), _best(fn, repeats)
 
-    n8, e_rk8, t_rk8 = rk4_for(1e-8)
+    n8, e_rk8, t_rk8 = rk4_for(1e-8, x_ref)
     rows.append((f"RK4 h = {tick / n8:.4g} s (1e-8)", e_rk8, t_rk8))
-    n12, e_rk12, t_rk12 = rk4_for(1e-12)
-    rows.append((f"RK4 h = {tick / n12:.4g} s (1e-12)", e_rk12, t_rk12))
+    n12, e_rk12, t_rk12 = rk4_for(1e-12, x_hi)
+    rows.append((f"RK4 h = {tick / n12:.4g} s (1e-12, vs DT 1e-16)", e_rk12, t_rk12))
+    rows.append(("DT tol 1e-12 vs DT 1e-16", err(dt12(), x_hi), t_dt12))
     _, dop = run("dop853", rtol=1e-12, atol=1e-12)
     e_dop = err(dop())
     t_dop = _best(dop, max(1, repeats // 2))
@@ -111,7 +121,7 @@ def bench_landing(repeats: int = 5, verbose: bool = True) -> dict[str, float]:
     }
     if verbose:
         print(f"landing-like run: {sc.name}, {len(schedule)} ticks of {tick:g} s, "
-              f"reference DOP853 1e-13")
+              f"reference DOP853 1e-13 (DT 1e-16 differs from it by {ref_gap:.1e})")
         print(f"  {'integrator':34s} {'final-state error':>18s} {'time [ms]':>10s}")
         for name, e, t in rows:
             print(f"  {name:34s} {e:18.2e} {1e3 * t:10.2f}")

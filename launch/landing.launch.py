@@ -15,12 +15,13 @@ def generate_launch_description() -> Any:
     import os
 
     from ament_index_python.packages import get_package_share_directory
-    from launch import LaunchDescription
     from launch.actions import DeclareLaunchArgument, EmitEvent, RegisterEventHandler
     from launch.event_handlers import OnProcessExit
     from launch.events import Shutdown
     from launch.substitutions import LaunchConfiguration
     from launch_ros.actions import Node
+
+    from launch import LaunchDescription
 
     share = get_package_share_directory("airship_dt_control")
     cfg = os.path.join(share, "msg_configs")

@@ -140,3 +140,16 @@ def test_sign_change_ends_the_step_on_the_zero():
     # exact: int_0^2 (1-t)|1-t| dt = 1/3 - 1/3 = 0
     assert res.state[0] == pytest.approx(0.0, abs=1e-14)
     assert math.isfinite(res.h_min)
+
+
+def test_switch_starting_exactly_at_zero_takes_the_branch_it_moves_into():
+    """y' = -1 from y = 0: z' = y|y| must use the negative branch from the start
+    (exact z(1) = -1/3), not the branch held before."""
+
+    def rhs(t, x, u, p):
+        return [-1.0, dt.sign_square(x.y)]
+
+    m = dt.Model(rhs, ("y", "z"), name="switch_from_zero")
+    ta = dt.TaylorIntegrator(m, [0.0, 0.0], tol=1e-14)
+    res = ta.propagate_until(1.0)
+    assert res.state[1] == pytest.approx(-1.0 / 3.0, rel=1e-13)

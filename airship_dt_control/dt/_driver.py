@@ -217,12 +217,15 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
             last = True
         # a switch whose branch was set at the last step's end by a zero that
         # proves to be a touch (the condition goes straight back): undo it
+        # and a switch whose condition starts exactly at zero takes the branch
+        # the condition moves into
         retry = False
         for j in range(NSW):
-            if lock[j]:
+            if lock[j] or c[SW_ROWS[j], 0] == 0.0:
                 v1 = _poly(c, SW_ROWS[j], order, h / N_SAMPLES * 1e-3)
                 if v1 * sw[j] < 0.0:
                     sw[j] = -sw[j]
+                    lock[j] = 1
                     retry = True
         if not retry:
             break

@@ -182,7 +182,7 @@ class ControllerNode(Node):
         if parts is not None:
             self._cycle(ns, parts["odom"], parts["act"], parts["wind"])
 
-    # -- one cycle ----------------------------------------------------------------------------------
+    # -- one cycle --------------------------------------------------------------------------------
     def _cycle(self, ns: int, body: m.BodyState, act: m.ActuatorState,
                wind: tuple[float, float]) -> None:
         self.last_state_ns = ns
@@ -201,7 +201,7 @@ class ControllerNode(Node):
                             wind[0], wind[1])
         try:
             res = self.adapter(t, x, info)
-        except Exception as exc:  # noqa: BLE001 - a controller failure must not stop the node
+        except Exception as exc:
             self.held += 1
             self.pub_cmd.publish(m.command_to_joint_state(ns, self.last_good))
             self._diagnose(ns, m.ERROR, f"controller failed: {exc}: holding the last command",

@@ -174,7 +174,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     scen_path = resolve_scenario(a.scenario).resolve()
     try:
         scenario = load_scenario(scen_path)
-    except Exception as exc:  # noqa: BLE001 - one clear line, no traceback
+    except Exception as exc:
         print(f"run_landing: error: scenario {scen_path}: {exc}", file=sys.stderr)
         return 2
     run = a.run_name or dt.datetime.now(dt.UTC).strftime("run_%Y%m%d_%H%M%S")
@@ -245,7 +245,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             from airship_sim.bag.plot import plot_bag
 
             plots = [str(p) for p in plot_bag(bag, bag)]
-        except Exception as exc:  # noqa: BLE001 - a failed plot must not hide the summary
+        except Exception as exc:
             print(f"run_landing: warning: plot failed: {exc}", file=sys.stderr)
     summary["plots"] = plots
     if code == EXIT_OK:

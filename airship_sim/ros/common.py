@@ -39,11 +39,17 @@ __all__ = [
     "ConfigError",
     "FinishingNode",
     "bag_qos_from_rclpy",
+    "check_ranges",
+    "config_dir",
     "declare_string_array",
+    "float_range",
     "get_string_array",
     "import_message_type",
+    "int_range",
     "rclpy_qos_from_bag",
     "run_node",
+    "steady_clock",
+    "topic_qos",
 ]
 
 
@@ -215,7 +221,7 @@ def config_dir() -> Any:
         from ament_index_python.packages import get_package_share_directory
 
         return Path(get_package_share_directory("airship_dt_control")) / "msg_configs"
-    except Exception:  # noqa: BLE001 - any failure: the source-tree path, reported by callers
+    except Exception:
         return here
 
 
@@ -272,7 +278,7 @@ def check_ranges(node: Node, params: Sequence[Parameter]) -> str | None:
     for prm in params:
         try:
             desc = node.describe_parameter(prm.name)
-        except Exception:  # noqa: BLE001 - not declared yet: being declared now
+        except Exception:
             continue
         v = prm.value
         for r in desc.floating_point_range:

@@ -366,7 +366,8 @@ def _text(v: Any) -> str:
 
 
 def diagnostic_array(ns: int, name: str, level: int, message: str,
-                     values: Mapping[str, Any], *, hardware_id: str = "airship") -> DiagnosticArray:
+                     values: Mapping[str, Any], *,
+                     hardware_id: str = "airship") -> DiagnosticArray:
     """diagnostic_msgs/DiagnosticArray with one status; values as key/value text (floats in
     repr, so they read back exactly)."""
     st = DiagnosticStatus(level=bytes([int(level)]), name=name, message=message,

@@ -79,7 +79,7 @@ def parse_wait_for(entries: list[str]) -> list[tuple[str, int]]:
         try:
             count = int(n) if n else 1
         except ValueError:
-            raise ValueError(f"wait_for entry {e!r}: expected /topic:N with N an integer") from None
+            raise ValueError(f"wait_for entry {e!r}: expected /topic:N, N an integer") from None
         out.append((topic, count))
     return out
 
