@@ -12,7 +12,7 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
 export ROS_DOMAIN_ID ?= $(shell echo $$(( $$$$ % 90 + 5 )))
 export PYTHONDONTWRITEBYTECODE ?=
 
-.PHONY: run test test-fast lint bench venv clean
+.PHONY: run landing test test-fast lint bench venv clean
 
 venv: $(STAMP)
 
@@ -24,6 +24,10 @@ $(STAMP): requirements.txt setup.py
 
 run: $(STAMP)
 	$(VENV)/bin/dt_demo
+
+# the ROS main job (simulator, controller, recorder as processes); see README "State"
+landing: $(STAMP)
+	$(VENV)/bin/run_landing $(ARGS)
 
 lint: $(STAMP)
 	$(PY) -m ruff check airship_dt_control airship_sim test bench

@@ -17,6 +17,7 @@ setup(
         (f"share/{PACKAGE}", ["package.xml"]),
         (f"share/{PACKAGE}/launch", glob("launch/*.py")),
         (f"share/{PACKAGE}/msg_configs", glob("msg_configs/*.yaml")),
+        (f"share/{PACKAGE}/msg_configs/scenarios", glob("msg_configs/scenarios/*.yaml")),
     ],
     install_requires=["setuptools"],
     zip_safe=False,
@@ -32,6 +33,10 @@ setup(
             "player = airship_sim.ros.player_node:main",
             "bag_info = airship_sim.bag.info:main",
             "bag_plot = airship_sim.bag.plot:main",
+            "airship_simulator = airship_sim.ros.simulator_node:main",
+            "airship_controller = airship_dt_control.ros.controller_node:main",
+            "run_landing = airship_dt_control.ros.run_landing:main",
+            "replay_check = airship_dt_control.ros.replay_check:main",
         ],
     },
 )
