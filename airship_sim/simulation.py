@@ -25,6 +25,7 @@ scenario: everything that varies is an input or a parameter.
 
 from __future__ import annotations
 
+import abc
 import math
 import time as _time
 from collections.abc import Callable
@@ -226,7 +227,7 @@ class _Leg:
     n_steps: int
 
 
-class _Backend:
+class _Backend(abc.ABC):
     """Integrate from (t0, x) to t1 with fixed inputs and parameters, stopping at
     touchdown or at a downward crossing of the CV altitude ``level`` [m]."""
 
@@ -238,9 +239,10 @@ class _Backend:
         s, c = math.sin(x[IDX["theta"]]), math.cos(x[IDX["theta"]])
         return min(-x[IDX["z_e"]] + params[i] * s - params[j] * c for i, j in self._gear)
 
+    @abc.abstractmethod
     def propagate(self, x: FloatArray, t0: float, t1: float, u: FloatArray,
-                  p: FloatArray, level: float | None) -> _Leg:  # pragma: no cover
-        raise NotImplementedError
+                  p: FloatArray, level: float | None) -> _Leg:
+        """One leg from (t0, x) to t1 (or to the first stop)."""
 
 
 class _DTBackend(_Backend):

@@ -34,9 +34,9 @@ def solved(scenario, start_state):
 
 
 def _evaluate(ctl, a, state):
-    t_eff = max(ctl.t_land, ctl.config.terminal_floor)
-    fixed = {"mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0, "ug0": ctl.wind[0], "wg0": 0.0}
-    return ctl.problem.evaluate(a, 0.0, state, t_eff, ctl._segments(0.0, t_eff), fixed)
+    t_eff = ctl.landing_time(0.0)
+    return ctl.problem.evaluate(a, 0.0, state, t_eff, ctl._segments(0.0, t_eff),
+                                ctl.fixed_inputs())
 
 
 def test_first_solve_meets_the_terminal_conditions(solved):

@@ -35,6 +35,7 @@ from types import ModuleType
 
 import numba
 
+from .errors import ModelDefinitionError
 from .model import TracedModel
 
 __all__ = ["Kernel", "build_kernel", "kernel_cache_dir"]
@@ -198,7 +199,7 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
                      f"select_d(c, d, nd, {i}, {x}, {y}, sw[{j}], k)",
                      pre=f"if k == 0: sw[{j}] = choose_sign(c[{cnd}, 0], sw[{j}], lock[{j}])")
         else:  # pragma: no cover - every op of expr.OPS is handled above
-            raise NotImplementedError(f"no recurrence for operation {op!r}")
+            raise ModelDefinitionError(f"no recurrence for operation {op!r} (node {i})")
 
     state_rows = [*tm.state_nodes, *quad_rows]
     rhs_rows = [*tm.rhs_nodes, *tm.cost_nodes]

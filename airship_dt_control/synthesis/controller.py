@@ -137,6 +137,16 @@ class DTLandingController:
         if params_after is not None:
             self._params_after = params_after
 
+    def landing_time(self, t: float) -> float:
+        """The planned touchdown time T_eff = max(T, t + terminal_floor) [s]."""
+        return max(self.t_land, t + self.config.terminal_floor)
+
+    def fixed_inputs(self) -> dict[str, float]:
+        """The synthesis model's inputs that the program does not set: rear engine
+        off, mean wind (earth axes)."""
+        return {"mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0,
+                "ug0": self.wind[0], "wg0": self.wind[1]}
+
     def _segments(self, t: float, t_eff: float) -> list[tuple[float, FloatArray]]:
         if self._dropped and self._params_after is not None:
             return [(t, self._params_after)]
@@ -187,10 +197,9 @@ class DTLandingController:
     def _solve(self, t: float, state: FloatArray, a0: FloatArray, max_iter: int
                ) -> tuple[FloatArray, ProblemEvaluation, int, int, float]:
         cfg = self.config
-        t_eff = max(self.t_land, t + cfg.terminal_floor)
+        t_eff = self.landing_time(t)
         segs = self._segments(t, t_eff)
-        fixed = {"mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0,
-                 "ug0": self.wind[0], "wg0": self.wind[1]}
+        fixed = self.fixed_inputs()
         hc = self._control_hessian(t, t_eff)
         a = a0.copy()
         ev = self.problem.evaluate(a, t, state, t_eff, segs, fixed)
@@ -251,7 +260,7 @@ class DTLandingController:
         cfg = self.config
         t0 = time.perf_counter()
         self._cycle += 1
-        t_eff = max(self.t_land, t + cfg.terminal_floor)
+        t_eff = self.landing_time(t)
         first = self.a is None
         a0 = self._initial_guess(x) if self.a is None else self.a
         mode = "SOLVED"
@@ -311,7 +320,7 @@ class DTLandingController:
     def program_commands(self, t: float) -> dict[str, float]:
         """The current program's commands at t, without re-solving."""
         a = self.a if self.a is not None else np.zeros(self.config.layout.size)
-        t_eff = max(self.t_land, t + self.config.terminal_floor)
+        t_eff = self.landing_time(t)
         vals = self.config.layout.evaluate(a, t, t_eff)
         out = {}
         for c, key in (("mu", "mu_side_cmd"), ("lever", "lever_side_cmd"),
@@ -326,11 +335,10 @@ class DTLandingController:
         """The current program's predicted path: rows (t, x_E, altitude of the CV)."""
         if self.a is None:
             return np.zeros((0, 3))
-        t_eff = max(self.t_land, t + self.config.terminal_floor)
-        fixed = {"mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0,
-                 "ug0": self.wind[0], "wg0": self.wind[1]}
+        t_eff = self.landing_time(t)
         ev = self.problem.evaluate(self.a, t, np.asarray(state, dtype=float), t_eff,
-                                   self._segments(t, t_eff), fixed, with_path=True)
+                                   self._segments(t, t_eff), self.fixed_inputs(),
+                                   with_path=True)
         return ev.path
 
     def with_config(self, **changes: Any) -> DTLandingController:
