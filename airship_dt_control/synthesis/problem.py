@@ -172,7 +172,8 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout,
 
     def rhs(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
         cmd = commands(t, u)
-        ub = dt.Vars(base_inputs, [cmd[n] for n in base_inputs])
+        # inputs the program does not set (e.g. disturbance inputs) are zero in the plan
+        ub = dt.Vars(base_inputs, [cmd.get(n, 0.0) for n in base_inputs])
         return base.rhs(t, x, ub, p)
 
     def cost(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
