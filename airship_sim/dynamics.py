@@ -23,7 +23,20 @@ Inputs (:data:`INPUT_NAMES`; constants over a propagation call)
                       limited to +- elevator_limit
     ug0, ug1, wg0, wg1 [m/s, m/s^2], t_ref [s]  wind in earth axes (z down, so
                       w_g > 0 is a downdraft), linear in time within a tick:
-                      u_g = ug0 + ug1 (t - t_ref), w_g = wg0 + wg1 (t - t_ref)
+                      u_g = ug0 + ug1 (t - t_ref) + gust_u g(t),
+                      w_g = wg0 + wg1 (t - t_ref) + gust_w g(t)
+    gust_t0 [s], gust_duration [s], gust_omega [rad/s], gust_u, gust_w [m/s]
+                      one discrete 1-cosine gust written analytically in (absolute) time,
+                      g(t) = (1 - cos(omega s)) / 2 with s = clamp(t - t0, 0, duration),
+                      omega = pi / t_m: duration 2 t_m for the full gust (up and back
+                      to 0), t_m for the ramp shape (rises and holds). The clamp is two
+                      dt.where windows, so the engine ends its steps exactly at the gust's
+                      start and end and the series never has to follow a linearised
+                      chord (the gust needs no ticks). All zero: no gust.
+    level_altitude [m]  threshold of the terminal event ``level``: the CV descending
+                      through this altitude above the field (the ballast drop by
+                      altitude, located on the series). Set it below the ground (e.g.
+                      -1e4) to disable; at its default 0 it lies below touchdown anyway.
 
 Parameters (:func:`parameter_names`, packed by :func:`pack_parameters`) hold the
 vehicle and segment data: the inverse mass matrix (computed once per segment,
@@ -81,7 +94,8 @@ STATE_NAMES: tuple[str, ...] = ("u", "w", "q", "x_e", "z_e", "theta", "mu_side",
                                 "lever_side", "lever_rear")
 INPUT_NAMES: tuple[str, ...] = ("mu_side_cmd", "lever_side_cmd", "mu_rear_cmd",
                                 "lever_rear_cmd", "elevator", "ug0", "ug1", "wg0", "wg1",
-                                "t_ref")
+                                "t_ref", "gust_t0", "gust_duration", "gust_omega", "gust_u",
+                                "gust_w", "level_altitude")
 
 _FIXED_PARAMS: tuple[str, ...] = (
     "minv_00", "minv_01", "minv_02", "minv_10", "minv_11", "minv_12",
@@ -215,14 +229,21 @@ def _airship_rhs(n_gauss: int, n_coef: int) -> dt.model.RhsFunction:
     def rhs(t: Any, x: Any, u: Any, p: Any) -> list[Any]:
         uu, ww, q, theta = x["u"], x["w"], x["q"], x["theta"]
         s, c = f.sin(theta), f.cos(theta)
-        # wind, earth axes -> body axes (linear in time within a tick)
+        # wind, earth axes -> body axes: linear in time within a tick, plus one
+        # analytic 1-cosine gust (its window ends are switches, i.e. step boundaries)
+        omega = u["gust_omega"]
+        phase = omega * f.clamp(t - u["gust_t0"], 0.0, u["gust_duration"])
+        g_shape = 0.5 - 0.5 * f.cos(phase)
+        g_rate = 0.5 * omega * f.sin(phase)  # d g / dt (0 outside the window)
         tau = t - u["t_ref"]
-        u_g = u["ug0"] + u["ug1"] * tau
-        w_g = u["wg0"] + u["wg1"] * tau
+        u_g = u["ug0"] + u["ug1"] * tau + u["gust_u"] * g_shape
+        w_g = u["wg0"] + u["wg1"] * tau + u["gust_w"] * g_shape
+        du_g = u["ug1"] + u["gust_u"] * g_rate
+        dw_g = u["wg1"] + u["gust_w"] * g_rate
         u_gb = u_g * c - w_g * s
         w_gb = u_g * s + w_g * c
-        a_gx = u["ug1"] * c - u["wg1"] * s
-        a_gz = u["ug1"] * s + u["wg1"] * c
+        a_gx = du_g * c - dw_g * s
+        a_gz = du_g * s + dw_g * c
         u_r = uu - u_gb
         w_r = ww - w_gb
         airspeed = f.sqrt(u_r * u_r + w_r * w_r + p["airspeed_regularisation"] ** 2)
@@ -290,14 +311,18 @@ def build_airship_model(vehicle: VehicleConfig, *, touchdown_event: bool = True,
                         name: str = "airship_longitudinal") -> dt.Model:
     """The longitudinal airship model as one :class:`dt.Model` (eq. 4 of the paper).
 
-    With ``touchdown_event`` the model carries a terminal event ``touchdown``: the
-    lowest landing-gear point reaching the ground (:func:`lowest_gear_height` = 0,
-    crossing downwards).
+    With ``touchdown_event`` the model carries two terminal events: ``touchdown``
+    (index 0), the lowest landing-gear point reaching the ground
+    (:func:`lowest_gear_height` = 0, crossing downwards), and ``level`` (index 1), the
+    CV descending through the input ``level_altitude`` (the ballast drop by altitude,
+    a segment boundary located on the series like any event).
     """
     n_gauss, n_coef, _ = _counts(vehicle)
     events: tuple[dt.Event, ...] = ()
     if touchdown_event:
         events = (dt.Event("touchdown", lambda t, x, u, p: lowest_gear_height(x, p),
-                           direction=-1, terminal=True),)
+                           direction=-1, terminal=True),
+                  dt.Event("level", lambda t, x, u, p: -x["z_e"] - u["level_altitude"],
+                           direction=-1, terminal=True))
     return dt.Model(_airship_rhs(n_gauss, n_coef), STATE_NAMES, INPUT_NAMES,
                     parameter_names(vehicle), events=events, name=name)

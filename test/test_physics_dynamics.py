@@ -58,7 +58,8 @@ def test_trace_and_float_evaluation_agree(vehicle: VehicleConfig, model: dt.Mode
     traced = model.trace()
     assert traced.n_states == len(STATE_NAMES) == 10
     assert traced.n_params == len(INPUT_NAMES) + len(parameter_names(vehicle))
-    assert len(traced.event_nodes) == 1 and len(traced.switch_nodes) > 0
+    assert len(traced.event_nodes) == 2 and len(traced.switch_nodes) > 0
+    assert [e.name for e in model.events] == ["touchdown", "level"]
     assert set(traced.graph.op) <= set(dt.expr.OPS)
     x = pack_state(u=12.0, w=0.7, q=0.01, x_e=100.0, z_e=-80.0, theta=0.05, mu_side=0.6,
                    mu_rear=0.3, lever_side=0.4, lever_rear=-0.2)
@@ -109,6 +110,39 @@ def test_vertical_gust_carries_the_ship(vehicle: VehicleConfig, model: dt.Model)
     assert d[IDX["w"]] == pytest.approx(0.5 * (pv["displaced_mass"] + pv["a33"])
                                         / (props.mass + pv["a33"]), rel=1e-9)
     assert d[IDX["w"]] == pytest.approx(0.5, rel=0.05)
+
+
+def test_analytic_gust_input_equals_its_local_linear_wind(model: dt.Model,
+                                                          params: np.ndarray) -> None:
+    """The 1-cosine gust inputs give the same rhs as the linear wind with the gust's
+    value and slope at that instant; outside its window (and with zero inputs) nothing."""
+    x = pack_state(u=8.0, w=0.3, q=0.005, z_e=-90.0, theta=0.04, mu_side=1.0, lever_side=0.3)
+    t0, tm, vu, vw = 20.0, 3.0, -1.5, 2.0
+    omega = math.pi / tm
+    gust = {"gust_t0": t0, "gust_duration": 2.0 * tm, "gust_omega": omega, "gust_u": vu,
+            "gust_w": vw}
+    base = {"ug0": -3.0, "ug1": 0.1, "wg0": 0.2, "wg1": -0.05, "t_ref": 19.0}
+    for t in (21.0, 23.5, 25.9):
+        g = 0.5 * (1.0 - math.cos(omega * (t - t0)))
+        dg = 0.5 * omega * math.sin(omega * (t - t0))
+        lin = dict(base, ug0=base["ug0"] + base["ug1"] * (t - 19.0) + vu * g,
+                   wg0=base["wg0"] + base["wg1"] * (t - 19.0) + vw * g,
+                   ug1=base["ug1"] + vu * dg, wg1=base["wg1"] + vw * dg, t_ref=t)
+        np.testing.assert_allclose(model.rhs_float(t, x, pack_inputs(**base, **gust), params),
+                                   model.rhs_float(t, x, pack_inputs(**lin), params),
+                                   rtol=1e-12, atol=1e-15)
+    for t in (5.0, 19.99, 26.01, 100.0):
+        np.testing.assert_allclose(model.rhs_float(t, x, pack_inputs(**base, **gust), params),
+                                   model.rhs_float(t, x, pack_inputs(**base), params),
+                                   rtol=1e-13, atol=1e-16)
+    ramp = dict(gust, gust_duration=tm)  # the ramp shape holds the peak after t_m
+    held = dict(base, ug0=base["ug0"] + base["ug1"] * (40.0 - 19.0) + vu,
+                wg0=base["wg0"] + base["wg1"] * (40.0 - 19.0) + vw, t_ref=40.0)
+    np.testing.assert_allclose(model.rhs_float(40.0, x, pack_inputs(**base, **ramp), params),
+                               model.rhs_float(40.0, x, pack_inputs(**held), params),
+                               rtol=1e-12, atol=1e-15)
+    assert model.event_float(1, 0.0, x, pack_inputs(level_altitude=60.0), params) == \
+        pytest.approx(30.0)
 
 
 def test_touchdown_geometry(vehicle: VehicleConfig, model: dt.Model,
