@@ -5,8 +5,8 @@ variants with the elevator fixed (``msg_configs/scenarios/open_loop_mu0.yaml``: 
 vector horizontal, mu = 0; ``open_loop_mu90.yaml``: thrust vector down, mu = 90 deg) with
 the DT integrator and writes ``DIR/open_loop_altitude_distance.png``. The synthesised
 mu_AUT variant (issue 4) joins through :func:`altitude_distance_figure`'s extra labelled
-trajectories. A bad scenario file is an error message and exit code 2, with nothing
-written.
+trajectories. A bad scenario file, or one without an ``open_loop`` section, is an
+error message and exit code 2, with nothing written.
 """
 
 from __future__ import annotations
@@ -52,6 +52,11 @@ def open_loop_variants(files: Sequence[Path] | None = None) -> list[Trajectory]:
     labels = {"open_loop_mu0": "mu = 0 deg (thrust horizontal)",
               "open_loop_mu90": "mu = 90 deg (thrust down)"}
     scenarios = [load_scenario(p) for p in paths]  # all validated before any run
+    for sc in scenarios:
+        if sc.open_loop is None:
+            raise ConfigError(sc.file, "open_loop", "expected an open_loop section (the "
+                              "fixed commands of an open-loop variant); this scenario has "
+                              "none")
     out = []
     for sc in scenarios:
         res = simulate(sc)
@@ -71,7 +76,8 @@ def altitude_distance_figure(trajectories: Sequence[Trajectory], path: Path, *,
 
     fig, ax = plt.subplots(figsize=(8.0, 4.5), dpi=120)
     for tr in trajectories:
-        ax.plot(tr.distance, tr.altitude, label=tr.label)
+        (line,) = ax.plot(tr.distance, tr.altitude, label=tr.label)
+        ax.plot(tr.distance[-1:], tr.altitude[-1:], "o", color=line.get_color(), ms=4)
     if target_distance is not None:
         ax.axvline(target_distance, color="k", ls=":", lw=1, label="set distance")
     ax.axhline(0.0, color="0.5", lw=0.8)

@@ -168,13 +168,16 @@ class TouchdownLimits:
 
 @dataclass(frozen=True)
 class OpenLoopCommand:
-    """Fixed actuator commands of the paper's open-loop variants (elevator fixed)."""
+    """Fixed actuator commands of the paper's open-loop variants (elevator fixed),
+    held from ``start`` [s] (0 for a single command; in a schedule, until the next
+    entry's start)."""
 
     side_swivel: float = quantity("rad", ge=-_PI, le=_PI)
     side_lever: float = quantity("1", ge=-1.0, le=1.0)
     rear_swivel: float = quantity("rad", ge=-_PI, le=_PI)
     rear_lever: float = quantity("1", ge=-1.0, le=1.0)
     elevator: float = quantity("rad", ge=-_PI / 4, le=_PI / 4)
+    start: float = quantity("s", ge=0.0, le=7200.0, default=0.0)
 
 
 @dataclass(frozen=True)
@@ -196,6 +199,9 @@ class Scenario:
     """A validated landing scenario (SI). Built by :func:`load_scenario`.
 
     ``ballast_drop`` and ``open_loop`` are None when the file has no such section.
+    ``open_loop`` may be one command or a schedule (a YAML list, each entry with its
+    ``start`` time, the first at 0, increasing: commands that change only at segment
+    boundaries); ``open_loop_schedule`` holds all entries, ``open_loop`` the first.
     ``max_time`` [s] ends a simulation that has not touched down.
     """
 
@@ -212,6 +218,15 @@ class Scenario:
     max_time: float
     ballast_drop: BallastDropConfig | None = None
     open_loop: OpenLoopCommand | None = None
+    open_loop_schedule: tuple[OpenLoopCommand, ...] = ()
+
+    def open_loop_at(self, t: float) -> OpenLoopCommand | None:
+        """The open-loop command held at time t [s] (None without an open_loop section)."""
+        current = None
+        for c in self.open_loop_schedule or ((self.open_loop,) if self.open_loop else ()):
+            if c.start <= t + 1e-9:
+                current = c
+        return current
 
     @property
     def control_period(self) -> float:
@@ -276,6 +291,33 @@ def _read_gusts(raw: Any, file: str) -> tuple[GustSpec, ...]:
 def _check(cond: bool, file: str, key: str, expected: str) -> None:
     if not cond:
         raise ConfigError(file, key, expected)
+
+
+def _read_open_loop(raw: Any, file: str, max_time: float) -> tuple[OpenLoopCommand, ...]:
+    """One command (a mapping) or a schedule (a list of commands with start times)."""
+    if raw is None:
+        return ()
+    if isinstance(raw, Mapping):
+        cmd = build_dataclass(OpenLoopCommand, raw, file=file, path="open_loop")
+        _check(cmd.start == 0.0, file, "open_loop.start.value",
+               f"expected 0 s for a single command, got {cmd.start:g} s")
+        return (cmd,)
+    _check(len(raw) > 0, file, "open_loop", "expected a command or a non-empty list of them")
+    out: list[OpenLoopCommand] = []
+    for i, entry in enumerate(raw):
+        key = f"open_loop[{i}]"
+        if not isinstance(entry, Mapping):
+            raise ConfigError(file, key, f"expected a mapping (one command), got {entry!r}")
+        cmd = build_dataclass(OpenLoopCommand, entry, file=file, path=key)
+        if i == 0:
+            _check(cmd.start == 0.0, file, f"{key}.start.value",
+                   f"expected the first command to start at 0 s, got {cmd.start:g} s")
+        else:
+            _check(out[-1].start < cmd.start < max_time, file, f"{key}.start.value",
+                   f"expected a start after {out[-1].start:g} s and before max_time "
+                   f"{max_time:g} s, got {cmd.start:g} s")
+        out.append(cmd)
+    return tuple(out)
 
 
 def load_scenario(path: str | Path | None = None, *,
@@ -365,13 +407,13 @@ def load_scenario(path: str | Path | None = None, *,
             _check(drop.altitude < sf.initial.altitude, file, "ballast_drop.altitude.value",
                    f"expected an altitude below the start ({sf.initial.altitude:g} m), got "
                    f"{drop.altitude:g} m")
-    open_loop = (None if open_raw is None else
-                 build_dataclass(OpenLoopCommand, open_raw, file=file, path="open_loop"))
+    schedule = _read_open_loop(open_raw, file, sf.max_time)
+    open_loop = schedule[0] if schedule else None
     return Scenario(name=sf.name, description=sf.description, file=file, vehicle=vehicle,
                     initial=sf.initial, landing=landing_t, wind=wind_spec,
                     actuator_limits=lim, touchdown_limits=sf.touchdown_limits,
                     control_rate_hz=sf.control_rate_hz, max_time=sf.max_time,
-                    ballast_drop=drop, open_loop=open_loop)
+                    ballast_drop=drop, open_loop=open_loop, open_loop_schedule=schedule)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

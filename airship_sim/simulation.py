@@ -11,12 +11,28 @@ tick the chosen integrator runs:
 * ``"rk4"``: fixed-step classical RK4 on the compiled rhs of the same graph;
 * ``"dop853"``: scipy DOP853 on the same rhs (:mod:`airship_sim.comparators`).
 
+The discrete 1-cosine gust is an analytic input of the model (the tick's gust slot of
+:class:`~airship_sim.wind.WindSegment`), not a chord, so a tick may be as long as the
+commands stay constant: :func:`simulate` with ``ticks="segments"`` (open-loop runs
+without turbulence) ticks only at the segment boundaries and the schedule's command
+changes, and the DT integrator takes its natural (Jorba-Zou) steps. Turbulence, a
+sampled random process, needs ticks at its sample interval for every integrator alike.
+
 Segment boundaries (eq. 7) inside a tick: the ballast drop, at a configured time or when
-the CV descends through a configured altitude (located on the step's Taylor polynomial
-with the DT integrator, as an event of the method for RK4 and DOP853), changes mass, CG
-and inertia (:func:`~airship_sim.vehicle.ballast_drop`) and the parameter vector, with
-the state (velocities included) continuous. Touchdown, the lowest gear point reaching
-the ground (:func:`~airship_sim.dynamics.lowest_gear_height`), is terminal.
+the CV descends through a configured altitude (the model's terminal event ``level``,
+located on the step's Taylor polynomial with the DT integrator; an event of the method
+for RK4 and DOP853), changes mass, CG and inertia
+(:func:`~airship_sim.vehicle.ballast_drop`) and the parameter vector, with the state
+(velocities included) continuous. Touchdown, the lowest gear point reaching the ground
+(:func:`~airship_sim.dynamics.lowest_gear_height`), is terminal.
+
+Actuator limits (:class:`LimitStatus`) are exact, not sampled at tick ends: the lever,
+elevator and swivel-range limits act on the held command (so a tick either has them or
+not), and the swivel servo, a rate limit around a first-order lag towards a constant
+command, has a closed-form path inside a tick (:func:`swivel_path`): at the rate limit
+from the tick's start until |command - mu| = rate * tau, then exponential. The onset
+times of every limit are reported exactly (:attr:`SimStep.limit_times`,
+:attr:`SimulationResult.limit_first_hit`) without any work in the integrator.
 
 Frames and units as :mod:`airship_sim.dynamics` (earth x along track, z down; body FRD
 at the CV; SI, angles in rad). One model (one compiled kernel) per process serves every
@@ -62,12 +78,23 @@ __all__ = [
     "airship_model",
     "open_loop_controller",
     "simulate",
+    "swivel_limit_time",
+    "swivel_path",
+    "tick_times",
 ]
 
 FloatArray = NDArray[np.float64]
 IDX = {name: i for i, name in enumerate(STATE_NAMES)}
 _UIDX = {name: i for i, name in enumerate(INPUT_NAMES)}
 _INTEGRATORS = ("dt", "rk4", "dop853")
+#: level_altitude input that disables the model's ``level`` event [m] (far below ground)
+_NO_LEVEL = -1.0e4
+#: a swivel within this of a range end [rad] is at the limit
+SWIVEL_LIMIT_EPS = 1e-6
+#: RK4 legs are checked for the touchdown / altitude crossing every max(_RK4_CHUNK steps,
+#: _RK4_CHECK seconds) (a compiled call per chunk; the DT and DOP853 check every step)
+_RK4_CHUNK = 16
+_RK4_CHECK = 1.0
 _MODELS: dict[tuple[int, int, int], dt.Model] = {}
 
 
@@ -103,12 +130,17 @@ class Command:
 
 @dataclass(frozen=True)
 class LimitStatus:
-    """Actuator limits active over one tick (True: the limit was hit).
+    """Actuator limits active at some time in one tick (True: the limit was hit).
 
     command_clamped: a command was outside the scenario's limits and was clamped;
-    swivel_at_limit: a swivel at its range end (side 0 / 120 deg) at the tick's end;
-    swivel_rate_limited: a swivel moving at the rate limit (5 deg/s) at the tick's start;
-    thrust_at_limit: a lever command at -50 % or 100 %; elevator_at_limit: +-20 deg.
+    swivel_at_limit: a swivel hitting its range end (side 0 / 120 deg) in the tick:
+    arriving within :data:`SWIVEL_LIMIT_EPS` of it, or held there by a command beyond
+    it (:func:`swivel_limit_time`, from the closed-form :func:`swivel_path`, not
+    sampled; resting at an end it is commanded to exactly is no hit);
+    swivel_rate_limited: a swivel moving at the rate limit (5 deg/s) at some time in the
+    tick (with the command held the servo demand |command - mu| / tau only decreases, so
+    this is decided at the tick's start, exactly); thrust_at_limit: a lever command at
+    -50 % or 100 %; elevator_at_limit: +-20 deg (held commands: the whole tick).
     """
 
     command_clamped: bool = False
@@ -137,7 +169,8 @@ class SimStep:
     t [s] reached (the tick's end, or the touchdown time); state (STATE_NAMES); done
     when touched down (``outcome`` "touchdown") or past max_time ("time_limit"),
     else "running"; the events inside the tick; the applied (clamped) command; the
-    tick's wind; limit status; integrator steps taken.
+    tick's wind; limit status; integrator steps taken; limit_times: (name, first time
+    [s] in the tick the limit is active), exact (see :class:`LimitStatus`).
     """
 
     t: float
@@ -148,6 +181,7 @@ class SimStep:
     wind: WindSegment | None
     limits: LimitStatus
     n_steps: int
+    limit_times: tuple[tuple[str, float], ...] = ()
 
     @property
     def done(self) -> bool:
@@ -193,8 +227,8 @@ class SimulationResult:
 
     t (n,) [s]; states (n, 10); commands (n, 5) applied over the tick ending at t (row 0:
     the first command); wind (n, 2) u_g, w_g [m/s] at t; events; touchdown report (None
-    without touchdown); the union of the actuator limits hit; outcome; integrator steps;
-    wall time [s].
+    without touchdown); the union of the actuator limits hit and the first time [s]
+    each was hit (exact, :class:`LimitStatus`); outcome; integrator steps; wall time [s].
     """
 
     scenario: Scenario
@@ -210,6 +244,7 @@ class SimulationResult:
     n_steps: int
     wall_time: float
     final_state: FloatArray = field(default_factory=lambda: np.zeros(0))
+    limit_first_hit: dict[str, float] = field(default_factory=dict)
 
     def series(self, name: str) -> FloatArray:
         """One state's history by name (STATE_NAMES)."""
@@ -246,75 +281,51 @@ class _Backend(abc.ABC):
 
 
 class _DTBackend(_Backend):
+    """The DT engine. The ballast-drop altitude is the model's terminal event ``level``
+    (input level_altitude, set by the simulator) and touchdown its event ``touchdown``:
+    both are located on the step's Taylor polynomial inside the compiled propagation,
+    so a leg is one engine call however long it is."""
+
     def __init__(self, model: dt.Model, gear: tuple[tuple[int, int], ...], tol: float) -> None:
         super().__init__(model, gear)
         self.tol = tol
         self._ig: dt.TaylorIntegrator | None = None
         self._x_last: FloatArray | None = None
+        self._u_last: FloatArray | None = None
         self._p_last: FloatArray | None = None
-        self._fresh = True
 
     def propagate(self, x: FloatArray, t0: float, t1: float, u: FloatArray,
                   p: FloatArray, level: float | None) -> _Leg:
         if self._ig is None:
             self._ig = dt.TaylorIntegrator(self.model, x, time=t0, inputs=u, params=p,
                                            tol=self.tol)
-            self._p_last = p
+            self._u_last, self._p_last = u, p
         ig = self._ig
         if self._x_last is None or ig.time != t0 or not np.array_equal(self._x_last, x):
-            ig.state = x
+            ig.state = x  # (the integrator continues its own state otherwise)
             ig.time = t0
-            self._fresh = True
-        if self._fresh:
-            # engine work-around (reported): a switch condition exactly 0 at the start of
-            # a step with no lock (e.g. the cross-flow x|x| at w_r = q = 0) takes the +
-            # branch even when the condition goes negative. A first step of 1e-9 s moves
-            # every condition off its zero (error ~1e-27) so the branches are right.
+        if u is not self._u_last:
             ig.inputs = u
-            ig.params = p
-            self._p_last = p
-            ig.step(min(1e-9, t1 - t0))
-            self._fresh = False
-        ig.inputs = u
+            self._u_last = u
         if p is not self._p_last:
             ig.params = p
             self._p_last = p
         res = ig.propagate_until(t1)
-        n = res.n_steps
-        stop = "touchdown" if res.outcome is dt.Outcome.TERMINAL_EVENT else None
         if not res.ok:
             raise RuntimeError(f"DT propagation failed at t = {res.time!r}: {res.outcome.name}")
-        iz = IDX["z_e"]
-        if level is not None and -res.state[iz] <= level:
-            # the altitude was crossed in this tick: redo it step by step and locate the
-            # crossing on the step's Taylor polynomial (dense output), not by sampling
-            ig.state = x
-            ig.time = t0
-            n = 0
-            while True:
-                ta = ig.time
-                out, _ = ig.step(t1 - ta)
-                n += 1
-                if -ig.state[iz] <= level:
-                    def g(t: float) -> float:
-                        return float(-ig.dense(t)[iz] - level)
-                    tb = ig.time
-                    tc = ta if g(ta) <= 0.0 else float(brentq(g, ta, tb, xtol=1e-15))
-                    xc = ig.dense(tc)
-                    ig.state = xc
-                    ig.time = tc
-                    self._x_last = ig.state
-                    return _Leg(xc, tc, "altitude", n)
-                if out is dt.Outcome.TERMINAL_EVENT:
-                    break
-                if out is not dt.Outcome.DONE or ig.time >= t1:
-                    break
-            stop = "touchdown" if out is dt.Outcome.TERMINAL_EVENT else None
-        self._x_last = ig.state
-        return _Leg(ig.state, ig.time, stop, n)
+        stop: str | None = None
+        if res.outcome is dt.Outcome.TERMINAL_EVENT:
+            stop = "touchdown" if res.terminal_event == "touchdown" else "altitude"
+        self._x_last = res.state
+        return _Leg(res.state, res.time, stop, res.n_steps)
 
 
 class _RK4Backend(_Backend):
+    """Fixed-step RK4 (compiled). Touchdown and the drop altitude are checked at the end
+    of chunks of max(16 steps, 1 s) (a compiled call each); in the chunk where one is crossed
+    the steps are redone one by one and the zero is located on the RK4 step of variable
+    length tau (the method's own continuous extension) by Brent's method."""
+
     def __init__(self, model: dt.Model, gear: tuple[tuple[int, int], ...], h: float) -> None:
         super().__init__(model, gear)
         self.h = h
@@ -328,17 +339,28 @@ class _RK4Backend(_Backend):
 
     def propagate(self, x: FloatArray, t0: float, t1: float, u: FloatArray,
                   p: FloatArray, level: float | None) -> _Leg:
-        x1, n = comparators.rk4_propagate(self.model, x, t0, t1, self.h, u, p)
-        if self._crossing(x1, p, level) is None:
-            return _Leg(x1, t1, None, n)
-        # redo step by step; locate the zero on the RK4 step of variable length tau
-        xa, ta, n = np.array(x), t0, 0
+        n = 0
+        xa, ta = np.array(x), t0
+        # a chunk of _RK4_CHUNK steps; its end a hair short of the last full step so the
+        # kernel never adds a sliver step for the rounding of the accumulated time
+        k = max(_RK4_CHUNK, math.ceil(_RK4_CHECK / self.h - 1e-9))
+        span = self.h * (k - 1e-9)
+        while ta < t1:
+            tb = t1 if t1 - ta <= span + 0.5 * self.h else ta + span
+            xb, nb = comparators.rk4_propagate(self.model, xa, ta, tb, self.h, u, p)
+            if self._crossing(xb, p, level) is not None:
+                return self._locate(xa, ta, tb, u, p, level, n)
+            n += nb
+            xa, ta = xb, tb
+        return _Leg(xa, t1, None, n)
+
+    def _locate(self, xa: FloatArray, ta: float, t1: float, u: FloatArray, p: FloatArray,
+                level: float | None, n: int) -> _Leg:
         while ta < t1:
             hh = min(self.h, t1 - ta)
             xb = comparators.rk4_step(self.model, xa, ta, hh, u, p)
             n += 1
-            which = self._crossing(xb, p, level)
-            if which is not None:
+            if self._crossing(xb, p, level) is not None:
                 hit_touch = self.gear_height(xb, p) <= 0.0
                 hit_alt = level is not None and -xb[IDX["z_e"]] <= level
 
@@ -467,7 +489,7 @@ class AirshipSimulator:
         self.mass = MassProperties.from_config(self.vehicle).with_heaviness(
             sc.initial.static_heaviness)
         self.params = self._params(self.mass, sc.initial.altitude)
-        self.wind = WindModel(sc.wind_config)
+        self.wind = WindModel(sc.wind_config, analytic_gusts=True)
         self._wind_now = (sc.wind_config.mean_ug_mps, 0.0)
         self.ballast_dropped = sc.ballast_drop is None
         self.outcome = "running"
@@ -519,6 +541,10 @@ class AirshipSimulator:
         u[_UIDX["ug0"]], u[_UIDX["ug1"]] = seg.ug0, seg.ug1
         u[_UIDX["wg0"]], u[_UIDX["wg1"]] = seg.wg0, seg.wg1
         u[_UIDX["t_ref"]] = seg.t_ref
+        u[_UIDX["gust_t0"]], u[_UIDX["gust_duration"]] = seg.gust_t0, seg.gust_duration
+        u[_UIDX["gust_omega"]] = seg.gust_omega
+        u[_UIDX["gust_u"]], u[_UIDX["gust_w"]] = seg.gust_u, seg.gust_w
+        u[_UIDX["level_altitude"]] = _NO_LEVEL
         return u
 
     def _drop(self, x: FloatArray, t: float) -> SimEvent:
@@ -541,6 +567,7 @@ class AirshipSimulator:
         if not (math.isfinite(t_next) and t_next > self.time):
             raise ValueError(f"t_next must be finite and after {self.time!r}, got {t_next!r}")
         cmd, status = self._clamp(command)
+        t0, x0 = self.time, self.state
         seg = self.wind.advance(self.time, t_next - self.time, max(-self.state[IDX["z_e"]], 0.0),
                                 self.airspeed())
         t_end = seg.t_end
@@ -552,18 +579,39 @@ class AirshipSimulator:
         self._wind_now = (seg.ug(self.time), seg.wg(self.time))
         if self.outcome == "running" and self.time >= self.scenario.max_time - 1e-9:
             self.outcome = "time_limit"
-        lim = self.scenario.actuator_limits
-        at_stop = any(abs(x[IDX[s]] - b) <= 1e-6 for s, bounds in
-                      (("mu_side", (lim.side_swivel_min, lim.side_swivel_max)),
-                       ("mu_rear", (lim.rear_swivel_min, lim.rear_swivel_max)))
-                      for b in bounds
-                      if abs(getattr(cmd, "side_swivel" if s == "mu_side" else
-                                     "rear_swivel") - b) <= 1e-9)
-        status = LimitStatus(status.command_clamped, at_stop, status.swivel_rate_limited,
-                             status.thrust_at_limit, status.elevator_at_limit)
+        onsets = self._limit_onsets(t0, x0, cmd, command, status)
+        names = {n for n, _ in onsets}
+        status = LimitStatus(status.command_clamped, "swivel_at_limit" in names,
+                             status.swivel_rate_limited, status.thrust_at_limit,
+                             status.elevator_at_limit)
         self.tick += 1
         return SimStep(self.time, x.copy(), self.outcome, tuple(events), cmd, seg, status,
-                       n_steps)
+                       n_steps, onsets)
+
+    def _limit_onsets(self, t0: float, x0: FloatArray, cmd: Command, raw_cmd: Command,
+                      status: LimitStatus) -> tuple[tuple[str, float], ...]:
+        """First time in the tick [t0, self.time] each limit is active (exact: held
+        commands, and the swivel's closed-form path :func:`swivel_path`)."""
+        lim = self.scenario.actuator_limits
+        tau = self.vehicle.propulsion.swivel_time_constant
+        out: list[tuple[str, float]] = [(n, t0) for n in ("command_clamped", "thrust_at_limit",
+                                                          "elevator_at_limit",
+                                                          "swivel_rate_limited")
+                                        if getattr(status, n)]
+        first: float | None = None
+        for state, c, raw, lo, hi in (
+                ("mu_side", cmd.side_swivel, raw_cmd.side_swivel, lim.side_swivel_min,
+                 lim.side_swivel_max),
+                ("mu_rear", cmd.rear_swivel, raw_cmd.rear_swivel, lim.rear_swivel_min,
+                 lim.rear_swivel_max)):
+            for b, beyond in ((lo, raw < lo - 1e-9), (hi, raw > hi + 1e-9)):
+                th = swivel_limit_time(float(x0[IDX[state]]), c, b, lim.swivel_rate, tau, t0,
+                                       beyond=beyond)
+                if th is not None and th <= self.time and (first is None or th < first):
+                    first = th
+        if first is not None:
+            out.append(("swivel_at_limit", first))
+        return tuple(out)
 
     def replay(self, schedule: list[tuple[float, float, FloatArray]]
                ) -> tuple[FloatArray, float, tuple[SimEvent, ...], int]:
@@ -595,7 +643,9 @@ class AirshipSimulator:
                     t_stop = bd.time
                 elif bd.trigger == "altitude":
                     level = bd.altitude
-            leg = self._backend.propagate(x, t, t_stop, u, self.params, level)
+            ul = u.copy()  # the leg's inputs: the model's level event armed or not
+            ul[_UIDX["level_altitude"]] = _NO_LEVEL if level is None else level
+            leg = self._backend.propagate(x, t, t_stop, ul, self.params, level)
             n_steps += leg.n_steps
             t, x = leg.t, leg.x
             if leg.stop == "touchdown":
@@ -644,37 +694,115 @@ class AirshipSimulator:
         return TouchdownReport(t, sink, err, gs, th, not bad, tuple(bad))
 
 
+# --- the swivel servo in closed form ---------------------------------------------------
+
+
+def swivel_path(mu0: float, command: float, rate: float, tau: float,
+                dt_: float) -> float:
+    """Swivel angle [rad] dt_ [s] after mu0 with ``command`` held (already clamped to the
+    range): the model's servo dmu/dt = clamp((command - mu) / tau, -rate, rate) in
+    closed form. At the rate limit while |command - mu| > rate tau (a straight line),
+    then mu = command - (command - mu_1) exp(-(t - t_1) / tau)."""
+    d = command - mu0
+    a = abs(d)
+    sgn = 1.0 if d >= 0.0 else -1.0
+    t_lin = max(a - rate * tau, 0.0) / rate  # time at the rate limit
+    if dt_ <= t_lin:
+        return mu0 + sgn * rate * dt_
+    gap = min(a, rate * tau)
+    return command - sgn * gap * math.exp(-(dt_ - t_lin) / tau)
+
+
+def swivel_limit_time(mu0: float, command: float, bound: float, rate: float, tau: float,
+                      t0: float, *, beyond: bool = False,
+                      eps: float = SWIVEL_LIMIT_EPS) -> float | None:
+    """Time >= t0 [s] at which the swivel hits the range end ``bound`` with ``command``
+    (clamped to the range) held, or None: the swivel arrives within eps of the end
+    (:func:`swivel_path`; it moves monotonically towards the command, so it can reach
+    no other end), or it is there already while the raw command lies ``beyond`` the end
+    (pushed against the stop). A swivel resting at an end it is commanded to exactly
+    (e.g. an unused rear engine at 0 deg) hits nothing."""
+    if abs(mu0 - bound) <= eps:
+        return t0 if beyond else None
+    if abs(command - bound) > 1e-12:
+        return None
+    a = abs(command - mu0)
+    t_lin = max(a - rate * tau, 0.0) / rate
+    return t0 + t_lin + tau * math.log(min(a, rate * tau) / eps)
+
+
 # --- closed loop ------------------------------------------------------------------------
 
 
-def open_loop_controller(command: Command) -> Controller:
-    """A controller that always returns ``command`` (the paper's open-loop variants)."""
-    def ctrl(t: float, state: FloatArray, info: ControlInfo) -> Command:
-        return command
-    return ctrl
+def open_loop_controller(command: Command | Scenario) -> Controller:
+    """A controller that always returns ``command`` (the paper's open-loop variants), or
+    a scenario's open-loop schedule (the command whose start is the latest not after t)."""
+    if isinstance(command, Command):
+        fixed = command
+
+        def ctrl(t: float, state: FloatArray, info: ControlInfo) -> Command:
+            return fixed
+        return ctrl
+    sc = command
+    if sc.open_loop is None:
+        raise ValueError(f"scenario {sc.name!r} has no open_loop section; pass a controller")
+
+    def sched(t: float, state: FloatArray, info: ControlInfo) -> Command:
+        c = sc.open_loop_at(t)
+        assert c is not None
+        return Command(c.side_swivel, c.side_lever, c.rear_swivel, c.rear_lever, c.elevator)
+    return sched
+
+
+def tick_times(scenario: Scenario, ticks: str, t_max: float) -> FloatArray:
+    """Tick ends (0, t_max] of a simulation: ``"control"``, every control period; or
+    ``"segments"``, only where commands can change (the scenario's segment boundaries and
+    open-loop schedule starts), at the ends of the gusts' cosine phases (so each tick
+    holds at most one gust, which the model carries analytically) and t_max. Both include
+    the segment boundaries and the schedule starts; ``"segments"`` needs a wind without
+    turbulence (a sampled process needs ticks at its sample interval)."""
+    marks = {*scenario.landing.segment_boundaries,
+             *(c.start for c in scenario.open_loop_schedule if c.start > 0.0)}
+    if ticks == "control":
+        dt_tick = scenario.control_period
+        n = max(1, math.ceil(t_max / dt_tick - 1e-9))
+        marks.update((k + 1) * dt_tick for k in range(n))
+    elif ticks == "segments":
+        for g in scenario.wind.gusts:  # one gust per tick: the model's analytic slot
+            marks.update((g.start, g.start + (2.0 if g.shape == "full" else 1.0) * g.ramp))
+        if scenario.wind.turbulence != "none":
+            raise ValueError(f"scenario {scenario.name!r} has {scenario.wind.turbulence} "
+                             f"turbulence: it needs ticks at its sample interval, not "
+                             f"ticks='segments'")
+    else:
+        raise ValueError(f"ticks must be 'control' or 'segments', got {ticks!r}")
+    grid: list[float] = []
+    for t in sorted(t for t in marks if 0.0 < t < t_max - 1e-9):
+        if not grid or t - grid[-1] > 1e-9:  # (k + 1) dt next to a boundary: one tick end
+            grid.append(float(t))
+    return np.array([*grid, float(t_max)])
 
 
 def simulate(scenario: Scenario, controller: Controller | None = None, *,
              integrator: str = "dt", tol: float = 1e-12, rk4_step: float = 0.05,
              rtol: float = 1e-12, atol: float = 1e-12, dop853_rhs: str = "compiled",
-             max_time: float | None = None, record: bool = True) -> SimulationResult:
+             max_time: float | None = None, record: bool = True,
+             ticks: str = "control") -> SimulationResult:
     """Closed-loop simulation of ``scenario``: ``controller(t, state, info) -> Command``
-    is called at the scenario's control rate (default: the scenario's ``open_loop``
-    command). Runs until touchdown or ``max_time`` (default: the scenario's).
+    is called at every tick (default: the scenario's ``open_loop`` command or schedule).
+    Runs until touchdown or ``max_time`` (default: the scenario's).
 
-    With ``record`` False only the final state and the events are kept (benchmarks).
+    ``ticks``: ``"control"`` (default), at the scenario's control rate; ``"segments"``,
+    only at segment boundaries and schedule changes (:func:`tick_times`: open-loop runs
+    without turbulence, where the integrator then takes its natural steps). With
+    ``record`` False only the final state and the events are kept (benchmarks).
     """
     if controller is None:
-        ol = scenario.open_loop
-        if ol is None:
-            raise ValueError(f"scenario {scenario.name!r} has no open_loop section; "
-                             f"pass a controller")
-        controller = open_loop_controller(Command(ol.side_swivel, ol.side_lever,
-                                                  ol.rear_swivel, ol.rear_lever, ol.elevator))
+        controller = open_loop_controller(scenario)
     sim = AirshipSimulator(scenario, integrator=integrator, tol=tol, rk4_step=rk4_step,
                            rtol=rtol, atol=atol, dop853_rhs=dop853_rhs)
     t_max = scenario.max_time if max_time is None else max_time
-    dt_tick = scenario.control_period
+    grid = tick_times(scenario, ticks, t_max)
     wall0 = _time.perf_counter()
     ts: list[float] = [0.0]
     xs: list[FloatArray] = [sim.state.copy()]
@@ -683,17 +811,18 @@ def simulate(scenario: Scenario, controller: Controller | None = None, *,
     events: list[SimEvent] = []
     hit: set[str] = set()
     n_steps = 0
-    k = 0
     step: SimStep | None = None
-    while True:
-        t_next = min((k + 1) * dt_tick, t_max)
+    first_hit: dict[str, float] = {}
+    for t_next in grid:
         if t_next <= sim.time + 1e-12:
-            break
+            continue
         cmd = controller(sim.time, sim.state.copy(), sim.control_info())
-        step = sim.advance(t_next, cmd)
+        step = sim.advance(float(t_next), cmd)
         n_steps += step.n_steps
         events.extend(step.events)
         hit.update(step.limits.names())
+        for name, t_hit in step.limit_times:
+            first_hit.setdefault(name, t_hit)
         if record:
             for ev in step.events:
                 if ev.name != "touchdown":
@@ -706,8 +835,7 @@ def simulate(scenario: Scenario, controller: Controller | None = None, *,
             xs.append(step.state)
             cs.append(step.command.as_array())
             ws.append(sim._wind_now)
-        k += 1
-        if step.done or t_next >= t_max:
+        if step.done:
             break
     wall = _time.perf_counter() - wall0
     outcome = sim.outcome if sim.outcome != "running" else "time_limit"
@@ -722,5 +850,5 @@ def simulate(scenario: Scenario, controller: Controller | None = None, *,
         scenario=scenario, integrator=integrator, t=np.array(ts), states=np.array(xs),
         commands=np.array(cs), wind=np.array(ws), events=tuple(events), touchdown=report,
         limits_hit=frozenset(hit), outcome=outcome, n_steps=n_steps, wall_time=wall,
-        final_state=sim.state.copy())
+        final_state=sim.state.copy(), limit_first_hit=first_hit)
 

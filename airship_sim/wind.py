@@ -40,6 +40,17 @@ The tick-boundary value is the sum of
   the gust is approximated by its chord. The deviation is at most about
   v_m pi^2 dt^2 / (16 t_m^2) (0.15 % of v_m for dt = 0.1 s, t_m = 2 s); the gust slope
   inside a tick is the mean slope over the tick.
+
+Analytic gust (``WindModel(config, analytic_gusts=True)``, what the simulator uses): the
+airship model carries one 1-cosine gust written in time (inputs gust_t0, gust_duration,
+gust_omega, gust_u, gust_w of :mod:`airship_sim.dynamics`). In each tick the first gust
+whose cosine phase overlaps the tick goes into that slot (:attr:`WindSegment.gust_t0`
+...), exactly, and the linear part of the segment carries the rest (mean wind,
+turbulence, any other gust as its chord): ug0, ug1 are then the chord of the total wind
+minus the slot gust, so the segment still equals the total wind at both tick ends and
+:meth:`WindSegment.ug` is the total. Without turbulence and with one gust at a time the
+wind is then exact whatever the tick length, so a simulation needs ticks only where its
+commands change.
 """
 
 from __future__ import annotations
@@ -72,6 +83,11 @@ __all__ = [
 ]
 
 _GUST_AXES = ("u", "w")
+
+
+def _cosine_phase(g: GustConfig) -> float:
+    """Length [s] of a gust's cosine phase: 2 t_m (full) or t_m (ramp, then held)."""
+    return 2.0 * g.ramp_s if g.shape == "full" else g.ramp_s
 _GUST_SHAPES = ("full", "ramp")
 _DIRECTIONS = ("head", "tail")
 
@@ -257,14 +273,27 @@ class WindSegment:
     wg0: float
     wg1: float
     t_end: float
+    #: the analytic 1-cosine gust of the tick (all 0: none), added to the linear part:
+    #: v = (gust_u, gust_w) (1 - cos(gust_omega s)) / 2, s = clamp(t - gust_t0, 0,
+    #: gust_duration); omega = pi / t_m, duration 2 t_m (full) or t_m (ramp, then held)
+    gust_t0: float = 0.0
+    gust_duration: float = 0.0
+    gust_omega: float = 0.0
+    gust_u: float = 0.0
+    gust_w: float = 0.0
+
+    def gust_shape(self, t: float) -> float:
+        """(1 - cos(omega s)) / 2 of the analytic gust at t (0 without one)."""
+        s = min(max(t - self.gust_t0, 0.0), self.gust_duration)
+        return 0.5 - 0.5 * math.cos(self.gust_omega * s)
 
     def ug(self, t: float) -> float:
         """u_g(t) [m/s]."""
-        return self.ug0 + self.ug1 * (t - self.t_ref)
+        return self.ug0 + self.ug1 * (t - self.t_ref) + self.gust_u * self.gust_shape(t)
 
     def wg(self, t: float) -> float:
         """w_g(t) [m/s]."""
-        return self.wg0 + self.wg1 * (t - self.t_ref)
+        return self.wg0 + self.wg1 * (t - self.t_ref) + self.gust_w * self.gust_shape(t)
 
 
 @dataclass(frozen=True)
@@ -315,10 +344,11 @@ class WindModel:
         config: the wind scenario.
     """
 
-    def __init__(self, config: WindConfig) -> None:
+    def __init__(self, config: WindConfig, *, analytic_gusts: bool = False) -> None:
         if not isinstance(config, WindConfig):
             raise ValueError(f"config must be a WindConfig, got {config!r}")
         self.config = config
+        self.analytic_gusts = bool(analytic_gusts)
         tc = config.turbulence
         self._mean_u = config.mean_ug_mps
         self._turb = DrydenTurbulence(
@@ -445,11 +475,32 @@ class WindModel:
         u0, w0 = self._total(-2)
         u1, w1 = self._total(-1)
         span = t_end - t_k
-        seg = WindSegment(
-            t_ref=t_k, ug0=u0, ug1=(u1 - u0) / span, wg0=w0, wg1=(w1 - w0) / span, t_end=t_end
-        )
+        slot = self._slot(t_k, t_end) if self.analytic_gusts else None
+        if slot is None:
+            seg = WindSegment(
+                t_ref=t_k, ug0=u0, ug1=(u1 - u0) / span, wg0=w0, wg1=(w1 - w0) / span,
+                t_end=t_end,
+            )
+        else:
+            g = slot
+            au, aw = (g.amplitude_mps, 0.0) if g.axis == "u" else (0.0, g.amplitude_mps)
+            v0, v1 = float(g.velocity(t_k)), float(g.velocity(t_end))
+            lu0, lu1 = u0 - (v0 if g.axis == "u" else 0.0), u1 - (v1 if g.axis == "u" else 0.0)
+            lw0, lw1 = w0 - (v0 if g.axis == "w" else 0.0), w1 - (v1 if g.axis == "w" else 0.0)
+            seg = WindSegment(
+                t_ref=t_k, ug0=lu0, ug1=(lu1 - lu0) / span, wg0=lw0, wg1=(lw1 - lw0) / span,
+                t_end=t_end, gust_t0=g.start_s, gust_duration=_cosine_phase(g),
+                gust_omega=math.pi / g.ramp_s, gust_u=au, gust_w=aw,
+            )
         self._segments.append(seg)
         return seg
+
+    def _slot(self, t_k: float, t_end: float) -> GustConfig | None:
+        """The first gust whose cosine phase overlaps [t_k, t_end] (analytic mode)."""
+        for g in self.config.gusts:
+            if g.start_s < t_end and g.start_s + _cosine_phase(g) > t_k:
+                return g
+        return None
 
     def sample(self, t: float) -> WindSample:
         """Wind at time ``t`` [s] as the integrator saw it (within the ticks advanced so far).
@@ -466,9 +517,12 @@ class WindModel:
         def lerp(a: list[float]) -> float:
             return a[i] + f * (a[i + 1] - a[i])
 
+        seg = self._segments[i]
+        if self.analytic_gusts:
+            return WindSample(t=t, ug=seg.ug(t), wg=seg.wg(t), ug_gust=seg.ug(t) - self._mean_u,
+                              wg_gust=seg.wg(t))
         ug_gust = lerp(self._ku_t) + lerp(self._ku_d)
         wg_gust = lerp(self._kw_t) + lerp(self._kw_d)
-        seg = self._segments[i]
         return WindSample(t=t, ug=seg.ug(t), wg=seg.wg(t), ug_gust=ug_gust, wg_gust=wg_gust)
 
     def history(self) -> WindHistory:

@@ -1,15 +1,22 @@
 # The seed paper's open-loop landing variant with the elevator fixed:
-# thrust vector held horizontal (mu = 0), side pair at 30 % forward, elevator fixed at 6 deg (nose down).
-# Start, target and wind as default_landing.yaml (see its comments); the swivel
-# moves from its initial 70 deg at the 5 deg/s rate limit. Thrust settings
-# (documented choice): mu = 0 at 30 % (2.2 kN forward) with the elevator fixed 6 deg trailing edge
-# down (a powered glide, the heaviness partly carried by hull lift); mu = 90 deg at 35 % (2.6 kN
-# up, about 88 % of the 2.9 kN heaviness: a slow descent that drifts back with
-# the head wind as the forward speed decays).
+# thrust vector held horizontal (mu = 0), side pair at 12 %, elevator fixed at 10 deg
+# (trailing edge down, nose down). Start, target and wind as default_landing.yaml (see
+# its comments); the swivel moves from its initial 70 deg at the 5 deg/s rate limit.
+#
+# Thrust settings (tuned so that both variants are landing-like descents toward the
+# ground, as in the paper's figure of altitude against distance): with the thrust
+# vector horizontal nothing carries the 300 kg heaviness (2.9 kN) but hull lift, and
+# the ship is pitch-unstable at speed (the forward thrust 3.5 m below the CV and the
+# Munk moment pitch it up, the hull lift then makes it climb): at 20-30 % it climbs
+# away to 300-900 m. At 12 % (0.9 kN forward, about 9 m/s airspeed) with the elevator
+# 10 deg nose down it glides down from its initial 120 m (after a small rise to
+# 128 m while the swivel and the engines settle) and touches down at about 370 s,
+# about 1.9 km along the track: beyond the 1 km set distance (the open loop cannot
+# aim), at about 0.5 m/s sink and 4.5 m/s ground speed.
 #
 name: open_loop_mu0
 vehicle: zeppelin_nt.yaml            # relative to msg_configs/
-description: "The paper's open-loop variant: thrust vector held horizontal (mu = 0), side pair at 30 % forward, elevator fixed at 6 deg"
+description: "The paper's open-loop variant: thrust vector held horizontal (mu = 0), side pair at 12 % forward, elevator fixed at 10 deg"
 initial:
   altitude: {value: 120, unit: m}
   airspeed: {value: 12, unit: m/s}
@@ -51,7 +58,7 @@ control_rate_hz: 10
 max_time: {value: 600, unit: s}
 open_loop:
   side_swivel: {value: 0, unit: deg}
-  side_lever: {value: 0.30, unit: "1"}
+  side_lever: {value: 0.12, unit: "1"}
   rear_swivel: {value: 0, unit: deg}
   rear_lever: {value: 0, unit: "1"}
-  elevator: {value: 6, unit: deg, note: "fixed, trailing edge down (nose down)"}
+  elevator: {value: 10, unit: deg, note: "fixed, trailing edge down (nose down)"}

@@ -1,15 +1,19 @@
 # The seed paper's open-loop landing variant with the elevator fixed:
-# thrust vector held down (mu = 90 deg, thrusting up), side pair at 35 %, elevator fixed at 0.
-# Start, target and wind as default_landing.yaml (see its comments); the swivel
-# moves from its initial 70 deg at the 5 deg/s rate limit. Thrust settings
-# (documented choice): mu = 0 at 40 % (2.9 kN forward: a faster, flatter glide,
-# the 300 kg heaviness carried partly by hull lift); mu = 90 deg at 35 % (2.6 kN
-# up, about 88 % of the 2.9 kN heaviness: a slow descent that drifts back with
-# the head wind as the forward speed decays).
+# thrust vector held down (mu = 90 deg, thrusting up), side pair at 25 %, elevator
+# fixed at 0. Start, target and wind as default_landing.yaml (see its comments); the
+# swivel moves from its initial 70 deg at the 5 deg/s rate limit.
+#
+# Thrust setting (tuned so that both variants are landing-like descents toward the
+# ground, as in the paper's figure): 25 % of the pair's 7.3 kN is 1.8 kN up against
+# the 2.9 kN heaviness; the forward thrust is gone, so the ship decelerates, rises a
+# little (to about 139 m) on its initial speed and hull lift, then sinks at about
+# 1.3 m/s and drifts back with the 4 m/s head wind, touching down at about 210 s
+# some 300 m along the track: short of the 1 km set distance. (At 35 % it hovers
+# and drifts back behind the start before it comes down.)
 #
 name: open_loop_mu90
 vehicle: zeppelin_nt.yaml            # relative to msg_configs/
-description: "The paper's open-loop variant: thrust vector held down (mu = 90 deg, thrusting up), side pair at 35 %, elevator fixed at 0"
+description: "The paper's open-loop variant: thrust vector held down (mu = 90 deg, thrusting up), side pair at 25 %, elevator fixed at 0"
 initial:
   altitude: {value: 120, unit: m}
   airspeed: {value: 12, unit: m/s}
@@ -51,7 +55,7 @@ control_rate_hz: 10
 max_time: {value: 600, unit: s}
 open_loop:
   side_swivel: {value: 90, unit: deg}
-  side_lever: {value: 0.35, unit: "1"}
+  side_lever: {value: 0.25, unit: "1"}
   rear_swivel: {value: 0, unit: deg}
   rear_lever: {value: 0, unit: "1"}
   elevator: {value: 0, unit: deg}
