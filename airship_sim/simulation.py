@@ -66,6 +66,7 @@ from .vehicle import MassProperties, VehicleConfig, drop_tank
 from .wind import WindModel, WindSegment
 
 __all__ = [
+    "SWIVEL_LIMIT_EPS",
     "AirshipSimulator",
     "Command",
     "ControlInfo",

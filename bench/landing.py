@@ -1,17 +1,41 @@
-"""Benchmark: the 600 s landing-like run by DT, RK4 and DOP853 at equal final-state accuracy.
+"""Benchmark: 600 s landing-like runs by DT, RK4 and DOP853 at equal final-state accuracy.
 
-The run is ``msg_configs/scenarios/landing_descent_600s.yaml`` (open-loop descent, rate
-limited swivel, light turbulence, a 1-cosine gust and a ballast drop located at an
-altitude crossing; 1 s ticks). Its tick schedule (held commands and wind segments) is
-recorded once and replayed by each integrator, so only the integration is timed; the
-reference is DOP853 at rtol = atol = 1e-13 (compiled float rhs of the same graph). The
-accuracy of a run is max_i |x_i - x_ref,i| / max(|x_ref,i|, 1) over the final state.
+What is compared, and why it is fair
+------------------------------------
+Every integrator runs the same model (one compiled graph: DT on its recurrences, RK4 and
+DOP853 on its float right-hand side), the same inputs and the same events (ballast drop
+at an altitude crossing and touchdown, located by each method on its own solution: DT
+on the step's Taylor polynomial, RK4 on its step of variable length, DOP853 by scipy's
+event location), from the same recorded tick schedule, so only the integration is
+timed (best of several repeats). Each method is timed at the cheapest setting that
+reaches the accuracy level, measured on the final state as
+max_i |x_i - x_ref,i| / max(|x_ref,i|, 1):
 
-* DT at tol 1e-12, and at the loosest tol in 1e-6 .. 1e-12 that gives 1e-8;
-* RK4 with the largest step (bisection on the steps per tick) giving 1e-8 and 1e-12;
-* DOP853 at rtol = atol = 1e-12.
+* DT: the loosest tolerance of 1e-6 ... 1e-15 that reaches the level;
+* RK4: the largest fixed step (bisection) that reaches the level;
+* DOP853: rtol = atol = 1e-12 (its error is reported beside it).
 
-Ratios are baseline time / DT time (best of several repeats).
+References. At the 1e-8 level: DOP853 at rtol = atol = 1e-13, independent of the DT
+engine. DOP853 (and RK4) step across the model's kinks (the where/sign_square
+switches), so DOP853 at 1e-13 is itself good to only about 1e-11 here; at the 1e-12
+level the reference is the DT at tol 1e-16 (order 20), cross-checked against DOP853
+at 1e-13 and against RK4 at a step 4x below its 1e-12 step (both gaps printed).
+
+The runs
+--------
+* The headline (keys ``landing_dt_vs_rk4_at_1e-8``, ``landing_dt_vs_rk4_at_1e-12``,
+  ``landing_dt_vs_dop853``, ``landing_dt_ms``): ``landing_segments_600s.yaml``, a
+  landing whose inputs are truly piecewise analytic: the commands change only at the
+  segment boundaries of an open-loop schedule (with the swivel's rate limit), the two
+  1-cosine gusts are analytic inputs of the model (dt.cos windows, not per-tick
+  chords), the ballast drop at 60 m and the touchdown are events. It is run with
+  ``ticks="segments"`` (9 ticks), so each integrator takes its own steps: DT its
+  natural Jorba-Zou steps (seconds long), RK4 and DOP853 theirs.
+* ``landing_ticked_*``: ``landing_descent_600s.yaml``, the same kind of run with
+  light Dryden turbulence. A sampled random process has no analytic form: it forces
+  ticks at its 1 s sample interval on every integrator alike, which caps the DT step
+  at 1 s (far below its natural step) and adds the per-tick call overhead, so the DT
+  lead is smaller there. Both are reported so that neither hides the other.
 """
 
 from __future__ import annotations
@@ -22,10 +46,12 @@ from typing import Any
 
 import numpy as np
 
-from airship_sim.scenario import load_scenario, scenario_dir
-from airship_sim.simulation import AirshipSimulator, Command
+from airship_sim.scenario import Scenario, load_scenario, scenario_dir
+from airship_sim.simulation import AirshipSimulator, open_loop_controller, tick_times
 
-__all__ = ["bench_landing"]
+__all__ = ["bench_landing", "bench_run"]
+
+_DT_TOLS = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15)
 
 
 def _best(fn: Callable[[], Any], repeats: int) -> float:
@@ -37,63 +63,56 @@ def _best(fn: Callable[[], Any], repeats: int) -> float:
     return best
 
 
-def bench_landing(repeats: int = 5, verbose: bool = True) -> dict[str, float]:
-    """Time the landing-like run; returns the figures for the bench JSON line."""
-    sc = load_scenario(scenario_dir() / "landing_descent_600s.yaml")
-    ol = sc.open_loop
-    assert ol is not None
-    cmd = Command(ol.side_swivel, ol.side_lever, ol.rear_swivel, ol.rear_lever, ol.elevator)
+def _schedule(sc: Scenario, ticks: str) -> list[tuple[float, float, np.ndarray]]:
+    """The tick schedule (held inputs per tick) of the open-loop run, recorded once."""
     rec = AirshipSimulator(sc)
-    k = 0
-    while rec.outcome == "running":
-        k += 1
-        rec.advance(min(k * sc.control_period, sc.max_time), cmd)
-    schedule = rec.schedule
-    tick = sc.control_period
+    ctrl = open_loop_controller(sc)
+    for t_next in tick_times(sc, ticks, sc.max_time):
+        rec.advance(float(t_next), ctrl(rec.time, rec.state, rec.control_info()))
+        if rec.outcome != "running":
+            break
+    return rec.schedule
 
-    def run(integrator: str, **kw: Any) -> tuple[AirshipSimulator, Callable[[], np.ndarray]]:
+
+def bench_run(file: str, ticks: str, repeats: int = 5,
+              verbose: bool = True) -> dict[str, float]:
+    """DT against RK4 (at 1e-8 and 1e-12) and DOP853 on one scenario's run."""
+    sc = load_scenario(scenario_dir() / file)
+    schedule = _schedule(sc, ticks)
+
+    def run(integrator: str, **kw: Any) -> Callable[[], tuple[np.ndarray, int]]:
         sim = AirshipSimulator(sc, integrator=integrator, **kw)
 
-        def go() -> np.ndarray:
-            return sim.replay(schedule)[0]
-        return sim, go
+        def go() -> tuple[np.ndarray, int]:
+            x, _, _, n = sim.replay(schedule)
+            return x, n
+        return go
 
-    _, ref_fn = run("dop853", rtol=1e-13, atol=1e-13)
-    x_ref = ref_fn()
+    x_dop13, _ = run("dop853", rtol=1e-13, atol=1e-13)()
+    x_hi, n_hi = run("dt", tol=1e-16)()
 
-    # DOP853 at 1e-13 is itself only good to about 1e-11 on this run (its error grows
-    # over 600 s and at the kinks it steps across), so the 1e-12 level is measured
-    # against the DT at tol 1e-16 (order 20); the two references are compared below.
-    _, hi_fn = run("dt", tol=1e-16)
-    x_hi = hi_fn()
+    def err(x: np.ndarray, ref: np.ndarray) -> float:
+        return float(np.max(np.abs(x - ref) / np.maximum(np.abs(ref), 1.0)))
 
-    def err(x: np.ndarray, ref: np.ndarray | None = None) -> float:
-        r = x_ref if ref is None else ref
-        return float(np.max(np.abs(x - r) / np.maximum(np.abs(r), 1.0)))
+    rows: list[tuple[str, float, float, int]] = []
 
-    ref_gap = err(x_hi)
+    def dt_for(target: float, ref: np.ndarray) -> tuple[float, float, float, int]:
+        for tol in _DT_TOLS:
+            fn = run("dt", tol=tol)
+            x, n = fn()
+            if err(x, ref) <= target:
+                return tol, err(x, ref), _best(fn, repeats), n
+        raise RuntimeError(f"DT does not reach {target:g}")
 
-    rows: list[tuple[str, float, float]] = []
-    _, dt12 = run("dt", tol=1e-12)
-    e_dt12 = err(dt12())
-    t_dt12 = _best(dt12, repeats)
-    rows.append(("DT tol 1e-12", e_dt12, t_dt12))
-    tol8, t_dt8, e_dt8 = 1e-12, t_dt12, e_dt12
-    for tol in (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11):
-        _, fn = run("dt", tol=tol)
-        e = err(fn())
-        if e <= 1e-8:
-            tol8, e_dt8, t_dt8 = tol, e, _best(fn, repeats)
-            break
-    rows.append((f"DT tol {tol8:g} (1e-8)", e_dt8, t_dt8))
+    def rk4_for(target: float, ref: np.ndarray) -> tuple[float, float, float, int]:
+        span = 2.0  # steps of span / n seconds, n found by bisection
 
-    def rk4_for(target: float, ref: np.ndarray) -> tuple[int, float, float]:
         def e_of(n: int) -> float:
-            return err(run("rk4", rk4_step=tick / n)[1](), ref)
+            return err(run("rk4", rk4_step=span / n)()[0], ref)
         lo, hi = 0, 1
         while e_of(hi) > target:
             lo, hi = hi, hi * 2
-            if hi > 1 << 12:
+            if hi > 1 << 13:
                 raise RuntimeError(f"RK4 does not reach {target:g}")
         while hi - lo > 1:
             mid = (lo + hi) // 2
@@ -101,32 +120,49 @@ def bench_landing(repeats: int = 5, verbose: bool = True) -> dict[str, float]:
                 hi = mid
             else:
                 lo = mid
-        _, fn = run("rk4", rk4_step=tick / hi)
-        return hi, err(fn(), ref), _best(fn, repeats)
+        fn = run("rk4", rk4_step=span / hi)
+        x, n = fn()
+        return span / hi, err(x, ref), _best(fn, repeats), n
 
-    n8, e_rk8, t_rk8 = rk4_for(1e-8, x_ref)
-    rows.append((f"RK4 h = {tick / n8:.4g} s (1e-8)", e_rk8, t_rk8))
-    n12, e_rk12, t_rk12 = rk4_for(1e-12, x_hi)
-    rows.append((f"RK4 h = {tick / n12:.4g} s (1e-12, vs DT 1e-16)", e_rk12, t_rk12))
-    rows.append(("DT tol 1e-12 vs DT 1e-16", err(dt12(), x_hi), t_dt12))
-    _, dop = run("dop853", rtol=1e-12, atol=1e-12)
-    e_dop = err(dop())
+    tol8, e_dt8, t_dt8, n_dt8 = dt_for(1e-8, x_dop13)
+    rows.append((f"DT tol {tol8:g} (1e-8 vs DOP853)", e_dt8, t_dt8, n_dt8))
+    h8, e_rk8, t_rk8, n_rk8 = rk4_for(1e-8, x_dop13)
+    rows.append((f"RK4 h = {h8:.4g} s (1e-8 vs DOP853)", e_rk8, t_rk8, n_rk8))
+    tol12, e_dt12, t_dt12, n_dt12 = dt_for(1e-12, x_hi)
+    rows.append((f"DT tol {tol12:g} (1e-12 vs DT 1e-16)", e_dt12, t_dt12, n_dt12))
+    h12, e_rk12, t_rk12, n_rk12 = rk4_for(1e-12, x_hi)
+    rows.append((f"RK4 h = {h12:.4g} s (1e-12 vs DT 1e-16)", e_rk12, t_rk12, n_rk12))
+    x_rk_fine, _ = run("rk4", rk4_step=h12 / 4.0)()
+    dop = run("dop853", rtol=1e-12, atol=1e-12)
+    x_dop12, nfev = dop()
     t_dop = _best(dop, max(1, repeats // 2))
-    rows.append(("DOP853 rtol = atol = 1e-12", e_dop, t_dop))
+    rows.append(("DOP853 rtol = atol = 1e-12", err(x_dop12, x_hi), t_dop, nfev))
     out = {
-        "landing_dt_vs_rk4_at_1e-8": t_rk8 / t_dt8,
-        "landing_dt_vs_rk4_at_1e-12": t_rk12 / t_dt12,
-        "landing_dt_vs_dop853": t_dop / t_dt12,
-        "landing_dt_ms": 1e3 * t_dt12,
+        "dt_vs_rk4_at_1e-8": t_rk8 / t_dt8,
+        "dt_vs_rk4_at_1e-12": t_rk12 / t_dt12,
+        "dt_vs_dop853": t_dop / t_dt12,
+        "dt_ms": 1e3 * t_dt12,
     }
     if verbose:
-        print(f"landing-like run: {sc.name}, {len(schedule)} ticks of {tick:g} s, "
-              f"reference DOP853 1e-13 (DT 1e-16 differs from it by {ref_gap:.1e})")
-        print(f"  {'integrator':34s} {'final-state error':>18s} {'time [ms]':>10s}")
-        for name, e, t in rows:
-            print(f"  {name:34s} {e:18.2e} {1e3 * t:10.2f}")
+        print(f"landing-like run: {sc.name}, {len(schedule)} ticks (ticks={ticks!r}); "
+              f"references: DOP853 1e-13 and DT 1e-16 ({n_hi} steps) differ by "
+              f"{err(x_hi, x_dop13):.1e}; RK4 h = {h12 / 4:.4g} s differs from DT 1e-16 by "
+              f"{err(x_rk_fine, x_hi):.1e}")
+        print(f"  {'integrator':40s} {'final-state error':>18s} {'time [ms]':>10s} "
+              f"{'steps/nfev':>10s}")
+        for name, e, t, n in rows:
+            print(f"  {name:40s} {e:18.2e} {1e3 * t:10.2f} {n:10d}")
         for key, v in out.items():
             print(f"  {key:30s} {v:8.2f}")
+    return out
+
+
+def bench_landing(repeats: int = 5, verbose: bool = True) -> dict[str, float]:
+    """The figures of the bench JSON line (see the module doc for what they mean)."""
+    head = bench_run("landing_segments_600s.yaml", "segments", repeats, verbose)
+    ticked = bench_run("landing_descent_600s.yaml", "control", repeats, verbose)
+    out = {f"landing_{k}": v for k, v in head.items()}
+    out.update({f"landing_ticked_{k}": v for k, v in ticked.items()})
     return out
 
 

@@ -12,10 +12,12 @@ import pytest
 from airship_sim.scenario import BallastDropConfig, Scenario, load_scenario, scenario_dir
 from airship_sim.simulation import (
     IDX,
+    SWIVEL_LIMIT_EPS,
     AirshipSimulator,
     Command,
     ControlInfo,
     simulate,
+    swivel_path,
 )
 from airship_sim.vehicle import MassProperties, drop_tank
 
@@ -150,3 +152,96 @@ def test_reset_and_bad_use(mu90: Scenario) -> None:
         mu90.vehicle).with_heaviness(mu90.initial.static_heaviness)
     with pytest.raises(ValueError, match="integrator"):
         AirshipSimulator(mu90, integrator="euler")
+
+
+# --- piecewise-analytic runs, segment ticks, exact limit onsets ---------------------------
+
+
+@pytest.fixture(scope="module")
+def segments() -> Scenario:
+    return load_scenario(scenario_dir() / "landing_segments_600s.yaml")
+
+
+def test_dt_matches_dop853_on_the_600s_piecewise_analytic_landing(segments: Scenario) -> None:
+    """The headline run of the benchmark: schedule, two analytic gusts, drop at 60 m,
+    touchdown; 9 ticks only; DT against DOP853 at 1e-13 (the issue asks 1e-8)."""
+    ref = simulate(segments, integrator="dop853", rtol=1e-13, atol=1e-13, record=False,
+                   ticks="segments")
+    res = simulate(segments, tol=1e-12, record=False, ticks="segments")
+    assert res.outcome == ref.outcome == "touchdown"
+    assert [e.name for e in res.events] == [e.name for e in ref.events] == [
+        "ballast_drop", "touchdown"]
+    for a, b in zip(res.events, ref.events, strict=True):
+        assert a.time == pytest.approx(b.time, abs=1e-8)
+    assert 500.0 < res.events[-1].time < 600.0
+    drop = res.events[0]
+    bd = segments.ballast_drop
+    assert bd is not None and -drop.state[IDX["z_e"]] == pytest.approx(bd.altitude, abs=1e-9)
+    assert 0.0 < _err(res.final_state, ref.final_state) < 1e-9
+    td = res.touchdown
+    assert td is not None and 0.0 < td.sink_rate < 0.5
+    assert res.n_steps < 250  # natural steps: seconds long, not capped by 1 s ticks
+
+
+def test_segment_ticks_equal_control_ticks_without_turbulence(segments: Scenario) -> None:
+    """Long ticks lose nothing: the gusts are analytic inputs, the commands constant."""
+    long = simulate(segments, ticks="segments", record=False)
+    short = simulate(segments, ticks="control", record=False)
+    assert _err(long.final_state, short.final_state) < 1e-9
+    assert long.events[-1].time == pytest.approx(short.events[-1].time, abs=1e-8)
+    with pytest.raises(ValueError, match="turbulence"):
+        simulate(load_scenario(scenario_dir() / "landing_descent_600s.yaml"),
+                 ticks="segments")
+    with pytest.raises(ValueError, match="ticks"):
+        simulate(segments, ticks="sometimes")
+
+
+def test_open_loop_schedule_is_followed(segments: Scenario) -> None:
+    res = simulate(segments, max_time=200.0)
+    i = int(np.searchsorted(res.t, 150.0))
+    sched = segments.open_loop_schedule
+    assert len(sched) == 4 and [c.start for c in sched] == [0.0, 150.0, 300.0, 450.0]
+    assert res.commands[i, 0] == pytest.approx(sched[0].side_swivel)
+    assert res.commands[i + 1, 0] == pytest.approx(sched[1].side_swivel)
+    assert res.series("mu_side")[-1] == pytest.approx(sched[1].side_swivel, abs=1e-9)
+
+
+def test_swivel_closed_form_matches_the_integrated_servo(mu90: Scenario) -> None:
+    sim = AirshipSimulator(mu90)
+    lim = mu90.actuator_limits
+    tau = mu90.vehicle.propulsion.swivel_time_constant
+    mu0 = sim.state[IDX["mu_side"]]
+    cmd = Command(side_swivel=math.radians(150.0), side_lever=0.3)  # clamped to 120 deg
+    t = 0.0
+    for t_next in (2.0, 9.0, 11.0, 20.0):
+        step = sim.advance(t_next, cmd)
+        t = t_next
+        expected = swivel_path(mu0, lim.side_swivel_max, lim.swivel_rate, tau, t)
+        assert step.state[IDX["mu_side"]] == pytest.approx(expected, abs=1e-10)
+    # onset of the end stop: exact (arrival within SWIVEL_LIMIT_EPS), not a tick end
+    res = simulate(mu90, lambda t, x, info: cmd, max_time=20.0)
+    t_hit = res.limit_first_hit["swivel_at_limit"]
+    a = lim.side_swivel_max - mu0
+    t_lin = (a - lim.swivel_rate * tau) / lim.swivel_rate
+    # (from the integrated swivel at the tick's start; near the stop it moves at
+    # eps / tau = 2e-6 rad/s, so a 1e-16 rad state difference is 5e-11 s)
+    assert t_hit == pytest.approx(t_lin + tau * math.log(lim.swivel_rate * tau
+                                                         / SWIVEL_LIMIT_EPS), abs=1e-9)
+    assert abs(swivel_path(mu0, lim.side_swivel_max, lim.swivel_rate, tau, t_hit)
+               - lim.side_swivel_max) == pytest.approx(SWIVEL_LIMIT_EPS, rel=1e-6)
+    assert res.limit_first_hit["swivel_rate_limited"] == 0.0
+    assert res.limit_first_hit["command_clamped"] == 0.0
+    assert t_hit % mu90.control_period > 1e-6  # inside a tick
+    # an unused rear engine resting at its 0 deg end, commanded there, hits nothing
+    quiet = simulate(mu90, lambda t, x, info: Command(side_swivel=math.radians(90.0),
+                                                      side_lever=0.3), max_time=20.0)
+    assert "swivel_at_limit" not in quiet.limits_hit
+
+
+def test_rk4_locates_the_drop_inside_long_legs(segments: Scenario) -> None:
+    ref = simulate(segments, ticks="segments", record=False)
+    rk = simulate(segments, ticks="segments", integrator="rk4", rk4_step=0.05, record=False)
+    assert [e.name for e in rk.events] == ["ballast_drop", "touchdown"]
+    for a, b in zip(rk.events, ref.events, strict=True):
+        assert a.time == pytest.approx(b.time, abs=1e-6)
+    assert _err(rk.final_state, ref.final_state) < 1e-9
