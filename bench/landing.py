@@ -29,7 +29,7 @@ The runs
   segment boundaries of an open-loop schedule (with the swivel's rate limit), the two
   1-cosine gusts are analytic inputs of the model (dt.cos windows, not per-tick
   chords), the ballast drop at 60 m and the touchdown are events. It is run with
-  ``ticks="segments"`` (9 ticks), so each integrator takes its own steps: DT its
+  ``ticks="segments"`` (8 ticks), so each integrator takes its own steps: DT its
   natural Jorba-Zou steps (seconds long), RK4 and DOP853 theirs.
 * ``landing_ticked_*``: ``landing_descent_600s.yaml``, the same kind of run with
   light Dryden turbulence. A sampled random process has no analytic form: it forces

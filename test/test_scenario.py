@@ -75,6 +75,13 @@ def _del(path: str) -> Edit:
     return edit
 
 
+def _cmd(start: float) -> dict[str, Any]:
+    """An open-loop command entry (YAML form) starting at ``start`` s."""
+    return {"start": {"value": start, "unit": "s"}, "side_swivel": {"value": 90, "unit": "deg"},
+            "side_lever": {"value": 0.3, "unit": "1"}, "rear_swivel": {"value": 0, "unit": "deg"},
+            "rear_lever": {"value": 0, "unit": "1"}, "elevator": {"value": 0, "unit": "deg"}}
+
+
 MISTAKES: list[tuple[str, Edit, str, str]] = [
     ("missing key", _del("initial.altitude"), "initial.altitude", "missing key"),
     ("unknown key", _set("initial.colour", 1), "initial.colour", "unknown key"),
@@ -113,6 +120,15 @@ MISTAKES: list[tuple[str, Edit, str, str]] = [
     ("control rate", _set("control_rate_hz", 0), "control_rate_hz", "integer"),
     ("max_time below T", _set("max_time.value", 10), "max_time.value", "at least"),
     ("missing vehicle", _set("vehicle", "nowhere.yaml"), "vehicle", "does not load"),
+    ("schedule starts late", _set("open_loop", [_cmd(5.0)]), "open_loop[0].start.value",
+     "start at 0"),
+    ("schedule not increasing", _set("open_loop", [_cmd(0.0), _cmd(0.0)]),
+     "open_loop[1].start.value", "start after"),
+    ("schedule past max_time", _set("open_loop", [_cmd(0.0), _cmd(5000.0)]),
+     "open_loop[1].start.value", "before max_time"),
+    ("schedule entry", _set("open_loop", [3]), "open_loop[0]", "expected a mapping"),
+    ("schedule empty", _set("open_loop", []), "open_loop", "non-empty"),
+    ("single command late", _set("open_loop", _cmd(5.0)), "open_loop.start.value", "0 s"),
 ]
 
 
@@ -154,3 +170,38 @@ def test_unreadable_and_non_mapping_files(tmp_path: Path) -> None:
     broken = tmp_path / "broken.yaml"
     broken.write_text("a: [1, 2\n", encoding="utf-8")
     assert scenario.main([str(broken)]) == 2
+
+
+def test_open_loop_figure_needs_an_open_loop_section(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = scenario_dir() / "turbulent_landing.yaml"
+    assert load_scenario(path).open_loop is None
+    out = tmp_path / "figs"
+    assert figures.main(["open-loop", "--out", str(out), "--scenario", str(path)]) == 2
+    captured = capsys.readouterr()
+    assert "open_loop" in captured.err and str(path) in captured.err
+    assert "Traceback" not in captured.err and not out.exists()
+
+
+def test_open_loop_schedule_loads() -> None:
+    sc = load_scenario(scenario_dir() / "landing_segments_600s.yaml")
+    starts = [c.start for c in sc.open_loop_schedule]
+    assert starts == [0.0, 150.0, 300.0, 450.0] and sc.open_loop == sc.open_loop_schedule[0]
+    assert sc.open_loop_at(149.0) == sc.open_loop_schedule[0]
+    assert sc.open_loop_at(150.0) == sc.open_loop_schedule[1]
+    assert sc.open_loop_at(599.0) == sc.open_loop_schedule[3]
+    single = load_scenario(scenario_dir() / "open_loop_mu0.yaml")
+    assert single.open_loop_schedule == (single.open_loop,)
+    assert load_scenario(scenario_dir() / "turbulent_landing.yaml").open_loop_at(1.0) is None
+
+
+def test_open_loop_figure_is_written(tmp_path: Path) -> None:
+    assert figures.main(["open-loop", "--out", str(tmp_path)]) == 0
+    png = tmp_path / "open_loop_altitude_distance.png"
+    assert png.stat().st_size > 10_000
+    mu0, mu90 = figures.open_loop_variants()
+    # both are landing-like descents: they end on the ground (CV at gear height),
+    # mu = 0 beyond the set distance, mu = 90 deg short of it, never far above the start
+    for tr in (mu0, mu90):
+        assert tr.altitude[-1] < 12.0 and tr.altitude.max() < 150.0
+    assert mu0.distance[-1] > 1000.0 > mu90.distance[-1] > 0.0

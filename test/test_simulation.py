@@ -164,7 +164,7 @@ def segments() -> Scenario:
 
 def test_dt_matches_dop853_on_the_600s_piecewise_analytic_landing(segments: Scenario) -> None:
     """The headline run of the benchmark: schedule, two analytic gusts, drop at 60 m,
-    touchdown; 9 ticks only; DT against DOP853 at 1e-13 (the issue asks 1e-8)."""
+    touchdown; 8 ticks only; DT against DOP853 at 1e-13 (the issue asks 1e-8)."""
     ref = simulate(segments, integrator="dop853", rtol=1e-13, atol=1e-13, record=False,
                    ticks="segments")
     res = simulate(segments, tol=1e-12, record=False, ticks="segments")

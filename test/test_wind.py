@@ -399,3 +399,32 @@ def test_configs_are_frozen_and_accept_lists() -> None:
     assert cfg.gusts == (g,)
     with pytest.raises(AttributeError):
         cfg.seed = 3  # type: ignore[misc]
+
+
+def test_analytic_gust_slot_is_exact_and_continuous() -> None:
+    """analytic_gusts: the tick's gust goes into the model's slot exactly (no chord), the
+    linear part carries the rest, the total equals the chord model at the tick ends."""
+    gusts = (GustConfig(start_s=5.0, ramp_s=2.0, amplitude_mps=-2.5, axis="u"),
+             GustConfig(start_s=20.0, ramp_s=3.0, amplitude_mps=1.5, axis="w", shape="ramp"))
+    cfg = WindConfig(mean_speed_mps=4.0, turbulence=TurbulenceConfig(intensity="light",
+                                                                     sample_interval_s=0.5),
+                     gusts=gusts, seed=3)
+    exact, chord = WindModel(cfg, analytic_gusts=True), WindModel(cfg)
+    for k in range(60):
+        a = exact.advance(0.5 * k, 0.5, 100.0, 8.0)
+        b = chord.advance(0.5 * k, 0.5, 100.0, 8.0)
+        for t in (a.t_ref, a.t_end):  # same total wind at the tick ends
+            assert a.ug(t) == pytest.approx(b.ug(t), abs=1e-12)
+            assert a.wg(t) == pytest.approx(b.wg(t), abs=1e-12)
+        inside = a.t_end > 5.0 and a.t_ref < 9.0
+        assert (a.gust_u != 0.0) == inside
+        assert (a.gust_w != 0.0) == (a.t_end > 20.0 and a.t_ref < 23.0)
+    # inside a tick the slot is the gust itself: total minus mean and turbulence chord
+    seg = exact.segments[13]  # [6.5, 7.0], inside the first gust
+    for t in np.linspace(seg.t_ref, seg.t_end, 7):
+        lin = seg.ug0 + seg.ug1 * (t - seg.t_ref)
+        assert seg.ug(t) - lin == pytest.approx(float(gusts[0].velocity(t)), abs=1e-12)
+    # the ramp gust holds after t_m: no slot needed any more, the chord is exact
+    late = exact.segments[-1]
+    assert late.gust_w == 0.0 and late.wg(late.t_end) == pytest.approx(
+        chord.segments[-1].wg(late.t_end), abs=1e-12)

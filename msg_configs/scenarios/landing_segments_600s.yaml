@@ -15,7 +15,7 @@
 # ticks at its sample interval on every integrator alike (that run is
 # landing_descent_600s.yaml). Here the commands change only at the schedule's
 # starts, the gusts are analytic inputs of the model (no chord per tick), the drop
-# and touchdown are events: with simulate(..., ticks="segments") there are 9 ticks
+# and touchdown are events: with simulate(..., ticks="segments") there are 8 ticks
 # and the DT integrator takes its natural Jorba-Zou steps. With 1 s ticks
 # (ticks="control") the same run agrees to about 1e-11 (test_simulation.py).
 name: landing_segments_600s
