@@ -45,7 +45,8 @@ along_track:
                          note: "clamp of the position loop's ground-speed correction"}
   max_force: {value: 3500, unit: N, note: "the largest along-track engine force asked for"}
 vertical:
-  natural_frequency: {value: 0.25, unit: rad/s}
+  natural_frequency: {value: 0.12, unit: rad/s,
+                      note: "low: vertical gusts carry the ship and saturate a faster loop"}
   damping: {value: 1.0, unit: "1"}
   integral_time: {value: 20, unit: s}
   integral_limit: {value: 0.5, unit: m/s}
@@ -86,5 +87,5 @@ allocation:
   swivel_filter_time_constant: {value: 5, unit: s,
                                 note: "the swivel target follows the side pair's wanted force
                                        low-passed with this; the lever takes the fast part"}
-  gust_feedforward: {value: 0.0, unit: "1",
+  gust_feedforward: {value: 1.0, unit: "1",
                      note: "share of the gust's push (rho V + A) a_g the engines cancel"}
