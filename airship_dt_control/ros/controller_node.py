@@ -12,6 +12,12 @@ with the state's time), /controller/diagnostics (DiagnosticArray: cycle and solv
 iterations, residual norms, mode, time to go) and /controller/path (nav_msgs/Path, the predicted
 path when the controller gives one).
 
+The four subscriptions are on the node's hot lane (airship_sim.ros.common.HotLane: one small
+wait set, no executor round per message), so a lock-step tick costs the controller's cycle and
+two publishes. A state whose stamp was already answered (the simulator re-publishes a tick's
+state while it waits) is not given to the controller again: the command sent for it is
+re-published.
+
 A non-finite state is not given to the controller: the last good command is published for it
 (stamped with its time) and the cycle reported as ERROR. No state for ``stale_timeout_s`` of sim
 time (or ``stale_wall_s`` of wall time) is reported as STALE and the last good command is
@@ -40,6 +46,7 @@ from airship_sim.errors import ConfigError as SimConfigError
 from airship_sim.ros import messages as m
 from airship_sim.ros.common import (
     ConfigError,
+    HotLane,
     check_ranges,
     float_range,
     int_range,
@@ -137,14 +144,17 @@ class ControllerNode(Node):
         self.pub_diag = self.create_publisher(DiagnosticArray, "/controller/diagnostics",
                                               q("/controller/diagnostics"))
         self.pub_path = self.create_publisher(Path, "/controller/path", q("/controller/path"))
-        self.create_subscription(Odometry, "/airship/odom", self._on_odom,
-                                 q("/airship/odom", depth=100))
-        self.create_subscription(JointState, "/airship/actuators", self._on_actuators,
-                                 q("/airship/actuators", depth=100))
-        self.create_subscription(Vector3Stamped, "/airship/wind", self._on_wind,
-                                 q("/airship/wind", depth=100))
-        self.create_subscription(String, "/airship/events", self._on_event,
-                                 q("/airship/events"))
+        self.hot = HotLane(self)
+        # events first: a ballast drop is known before the state of the same tick
+        self.hot.subscribe(String, "/airship/events", self._on_event, q("/airship/events"))
+        self.hot.subscribe(JointState, "/airship/actuators", self._on_actuators,
+                           q("/airship/actuators", depth=100))
+        self.hot.subscribe(Vector3Stamped, "/airship/wind", self._on_wind,
+                           q("/airship/wind", depth=100))
+        self.hot.subscribe(Odometry, "/airship/odom", self._on_odom,
+                           q("/airship/odom", depth=100))
+        self.last_cmd_msg: JointState | None = None
+        self.repeated = 0
         self._stale_timer = self.create_timer(0.2, self._check_stale, clock=steady_clock())
         self.get_logger().info(f"controller {kind} for scenario {self.scenario.name}")
 
@@ -177,10 +187,25 @@ class ControllerNode(Node):
         if ev.get("event") == "ballast_drop":
             self.dropped = True
 
+    def spin_hot(self, timeout_s: float) -> None:
+        """Wait at most ``timeout_s`` for state messages; run the cycles they complete."""
+        self.hot.spin(timeout_s)
+
     def _add(self, ns: int, kind: str, value: Any) -> None:
+        if ns == self.last_state_ns:
+            if kind == "odom" and self.last_cmd_msg is not None:
+                self.repeated += 1   # a re-published state: answer it again, alike
+                self.pub_cmd.publish(self.last_cmd_msg)
+            return
         parts = self._pairing.add(ns, kind, value)
         if parts is not None:
             self._cycle(ns, parts["odom"], parts["act"], parts["wind"])
+
+    def _send(self, ns: int, cmd: m.ActuatorCommand) -> None:
+        msg = m.command_to_joint_state(ns, cmd)
+        self.pub_cmd.publish(msg)
+        if ns == self.last_state_ns:
+            self.last_cmd_msg = msg
 
     # -- one cycle --------------------------------------------------------------------------------
     def _cycle(self, ns: int, body: m.BodyState, act: m.ActuatorState,
@@ -191,7 +216,7 @@ class ControllerNode(Node):
         t = ns * 1e-9
         if not (body.finite() and act.finite() and all(math.isfinite(v) for v in wind)):
             self.held += 1
-            self.pub_cmd.publish(m.command_to_joint_state(ns, self.last_good))
+            self._send(ns, self.last_good)
             self._diagnose(ns, m.ERROR, "state not finite: holding the last good command",
                            {"held_commands": self.held})
             return
@@ -203,7 +228,7 @@ class ControllerNode(Node):
             res = self.adapter(t, x, info)
         except Exception as exc:
             self.held += 1
-            self.pub_cmd.publish(m.command_to_joint_state(ns, self.last_good))
+            self._send(ns, self.last_good)
             self._diagnose(ns, m.ERROR, f"controller failed: {exc}: holding the last command",
                            {"held_commands": self.held})
             return
@@ -215,7 +240,7 @@ class ControllerNode(Node):
         else:
             self.last_good = cmd
         self.cycles += 1
-        self.pub_cmd.publish(m.command_to_joint_state(ns, cmd))
+        self._send(ns, cmd)
         values: dict[str, Any] = {"t_s": t, "cycle": self.cycles, "cycle_ms": res.cycle_ms,
                                   "controller": self.kind, "held_commands": self.held,
                                   "ballast_dropped": self.dropped, **res.values}

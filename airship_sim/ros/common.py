@@ -5,6 +5,14 @@ and ExternalShutdownException; finally destroy the node and ``rclpy.try_shutdown
 SIGTERM raise KeyboardInterrupt in the main thread (rclpy's own signal handler is off) so that a
 node can finish its work (drain queues, close files) while its context is still valid; exit 0.
 Bad parameters give one error line and exit code 2.
+
+``HotLane``: the subscriptions on a node's critical path (the simulator's command, the
+controller's state, the recorder's topics) are taken by a small wait set of their own instead of
+the rclpy executor, whose every wait rebuilds a wait set of all the node's entities (parameter
+services, QoS event handlers, timers) and wraps each callback in a Task: about 0.3 ms per message
+on these machines against about 0.05 ms. The executor still runs everything else (timers,
+parameter services, the /clock time source, QoS events), drained without waiting every
+``SLOW_PERIOD_S`` by :func:`run_node` while the node's ``spin_hot`` waits on its hot lane.
 """
 
 from __future__ import annotations
@@ -12,17 +20,26 @@ from __future__ import annotations
 import importlib
 import signal
 import sys
+import time
 from collections.abc import Callable, Sequence
 from typing import Any, Protocol
 
 import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
+from rclpy.callback_groups import CallbackGroup
 from rclpy.exceptions import (
     InvalidParameterValueException,
     ParameterException,
     ParameterUninitializedException,
 )
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import (
+    ConditionReachedException,
+    ExternalShutdownException,
+    ShutdownException,
+    SingleThreadedExecutor,
+    TimeoutException,
+)
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import (
@@ -32,16 +49,20 @@ from rclpy.qos import (
     ReliabilityPolicy,
 )
 from rclpy.signals import SignalHandlerOptions
+from rclpy.subscription import Subscription
 
 from airship_sim.bag.qos import QosProfile
 
 __all__ = [
+    "SLOW_PERIOD_S",
     "ConfigError",
     "FinishingNode",
+    "HotLane",
     "bag_qos_from_rclpy",
     "check_ranges",
     "config_dir",
     "declare_string_array",
+    "drain_executor",
     "float_range",
     "get_string_array",
     "import_message_type",
@@ -63,6 +84,104 @@ class FinishingNode(Protocol):
     def finish(self, executor: SingleThreadedExecutor) -> None: ...
 
     def done(self) -> bool: ...
+
+    def spin_hot(self, timeout_s: float) -> None: ...
+
+
+SLOW_PERIOD_S = 0.02
+"""run_node drains the executor (timers, services, time source) at least this often [s]."""
+
+
+class _HotGroup(CallbackGroup):
+    """Subscriptions in this group are taken by their :class:`HotLane`, never by an executor;
+    other entities (the subscriptions' QoS event handlers) run in the executor as usual."""
+
+    def can_execute(self, entity: Any) -> bool:
+        return not isinstance(entity, Subscription)
+
+    def beginning_execution(self, entity: Any) -> bool:
+        return not isinstance(entity, Subscription)
+
+    def ending_execution(self, entity: Any) -> None:
+        pass
+
+
+class HotLane:
+    """Subscriptions of ``node`` served by one small wait set (see the module docstring).
+
+    ``subscribe`` creates an ordinary subscription (visible in the graph, with QoS events)
+    whose messages only :meth:`spin` takes: every waiting message of every hot subscription,
+    in subscription order, callbacks run in the calling thread. Single-threaded use only.
+    """
+
+    def __init__(self, node: Node) -> None:
+        self._node = node
+        self.group = _HotGroup()
+        self._subs: list[tuple[Any, Any, bool, Any, bool]] = []
+        self._wait_set: Any = None
+        self.taken = 0
+
+    def subscribe(self, msg_type: Any, topic: str, callback: Callable[..., None],
+                  qos: QoSProfile, *, raw: bool = False, with_info: bool = False,
+                  event_callbacks: Any = None) -> Any:
+        """A hot subscription; ``callback(msg)`` or, ``with_info``, ``callback(msg, info)``
+        (info: the rmw message info dict, ``received_timestamp``, ``source_timestamp``)."""
+        kw: dict[str, Any] = {"raw": raw, "callback_group": self.group}
+        if event_callbacks is not None:
+            kw["event_callbacks"] = event_callbacks
+        sub = self._node.create_subscription(msg_type, topic, callback, qos, **kw)
+        self._subs.append((sub, sub.handle, raw, callback, with_info))
+        self._wait_set = None
+        return sub
+
+    def take(self) -> int:
+        """Run the callback of every message waiting now; the number taken."""
+        n = 0
+        for sub, handle, raw, callback, with_info in self._subs:
+            while True:
+                got = handle.take_message(sub.msg_type, raw)
+                if got is None:
+                    break
+                n += 1
+                if with_info:
+                    callback(got[0], got[1])
+                else:
+                    callback(got[0])
+        self.taken += n
+        return n
+
+    def spin(self, timeout_s: float) -> int:
+        """Take what is waiting; if nothing, wait at most ``timeout_s`` for a message and take
+        what came. Returns the number of messages taken."""
+        n = self.take()
+        if n or not self._subs:
+            if not self._subs and timeout_s > 0:
+                time.sleep(timeout_s)
+            return n
+        if self._wait_set is None:
+            self._wait_set = _rclpy.WaitSet(len(self._subs), 0, 0, 0, 0, 0,
+                                            self._node.context.handle)
+        ws = self._wait_set
+        ws.clear_entities()
+        for _sub, handle, *_ in self._subs:
+            ws.add_subscription(handle)
+        ws.wait(max(int(timeout_s * 1e9), 0))
+        return self.take()
+
+
+def drain_executor(executor: SingleThreadedExecutor, limit: int = 200) -> int:
+    """Run the executor's ready callbacks without waiting (at most ``limit``); how many ran."""
+    for n in range(limit):
+        try:
+            handler, _entity, _node = executor.wait_for_ready_callbacks(timeout_sec=0)
+        except (TimeoutException, ShutdownException, ConditionReachedException):
+            return n
+        handler()
+        exc = handler.exception()
+        if exc is not None:
+            raise exc
+        handler.result()
+    return limit
 
 
 def import_message_type(msgtype: str) -> Any:
@@ -165,6 +284,8 @@ def run_node(
 ) -> int:
     """Init rclpy, build the node, spin until SIGINT/SIGTERM/shutdown or ``node.done()``.
 
+    A node with ``spin_hot(timeout_s)`` (its :class:`HotLane`) spends the time waiting there;
+    the executor's ready callbacks are drained without waiting every ``SLOW_PERIOD_S``.
     Before destroying the node, ``node.finish(executor)`` is called if the node has it
     (still able to take messages). Returns the exit code: 0 on a clean stop, 2 on a
     configuration error (message on stderr, no traceback).
@@ -179,11 +300,19 @@ def run_node(
     try:
         node = make_node()
         executor.add_node(node)
-        done = getattr(node, "done", None)
-        while rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-            if done is not None and done():
-                break
+        done = getattr(node, "done", None) or (lambda: False)
+        hot = getattr(node, "spin_hot", None)
+        while rclpy.ok() and not done():
+            if hot is None:
+                executor.spin_once(timeout_sec=0.1)
+                continue
+            drain_executor(executor)
+            end = time.monotonic() + SLOW_PERIOD_S
+            while not done():
+                left = end - time.monotonic()
+                if left <= 0:
+                    break
+                hot(left)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (ConfigError, InvalidParameterValueException, ParameterException) as exc:

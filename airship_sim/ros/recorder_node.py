@@ -7,11 +7,13 @@ msg_configs/recorder.yaml -p run_name:=my_run``. Writes ``<output_dir>/<run_name
 How it works: a discovery timer (``discovery_period_s``) lists the graph's topics and subscribes
 to each new one (raw=True) with a QoS matching its publishers (reliable / transient-local only
 if every publisher offers it), keep-last ``queue_depth``. Subscriptions are added to the bag
-with the publishers' offered QoS profiles and type hash. Callbacks only enqueue
-(topic, bytes, receive time); a writer thread writes to the bag, so disk I/O never stalls
-taking messages. Log time is the message's receive timestamp (system clock, ns).
+with the publishers' offered QoS profiles and type hash. The subscriptions are on the node's
+hot lane (airship_sim.ros.common.HotLane: one small wait set, not an executor round per
+message); callbacks only enqueue (topic, bytes, receive time); a writer thread writes to the
+bag, so disk I/O never stalls taking messages. Log time is the message's receive timestamp
+(system clock, ns).
 
-On SIGINT/SIGTERM the executor keeps taking messages until none arrive for ``drain_quiet_s``
+On SIGINT/SIGTERM the node keeps taking messages until none arrive for ``drain_quiet_s``
 (at most ``drain_timeout_s``), then the writer thread empties its queue and the bag is closed
 (metadata.yaml written last), and the node exits 0.
 
@@ -56,8 +58,10 @@ from airship_sim.bag.writer import BagWriter
 
 from .common import (
     ConfigError,
+    HotLane,
     bag_qos_from_rclpy,
     declare_string_array,
+    drain_executor,
     get_string_array,
     import_message_type,
     matching_qos,
@@ -123,6 +127,7 @@ class RecorderNode(Node):
             raise ConfigError(str(exc)) from None
         self._queue: queue.Queue[Any] = queue.Queue(maxsize=int(p("max_backlog").value))
         self._subs: dict[str, Any] = {}
+        self.hot = HotLane(self)
         self._warned: set[str] = set()
         self._lock = threading.Lock()
         self.received = 0
@@ -206,10 +211,11 @@ class RecorderNode(Node):
         callback = self._make_callback(name)
         qos = matching_qos(offered, self._depth)
         try:
-            self._subs[name] = self.create_subscription(
-                cls, name, callback, qos, raw=True, event_callbacks=events)
+            self._subs[name] = self.hot.subscribe(cls, name, callback, qos, raw=True,
+                                                  with_info=True, event_callbacks=events)
         except Exception:  # a middleware without the lost event
-            self._subs[name] = self.create_subscription(cls, name, callback, qos, raw=True)
+            self._subs[name] = self.hot.subscribe(cls, name, callback, qos, raw=True,
+                                                  with_info=True)
         self.get_logger().info(
             f"subscribed to {name} [{msgtype}] {qos.reliability.name.lower()} "
             f"{qos.durability.name.lower()} depth {self._depth}")
@@ -248,6 +254,10 @@ class RecorderNode(Node):
             if backlog > self.max_backlog_seen:
                 self.max_backlog_seen = backlog
 
+    def spin_hot(self, timeout_s: float) -> None:
+        """Take the recorded topics' messages for at most ``timeout_s`` (run_node's loop)."""
+        self.hot.spin(timeout_s)
+
     @property
     def dropped(self) -> int:
         return self.lost + self.overflows + self.write_errors
@@ -273,7 +283,8 @@ class RecorderNode(Node):
             limit = time.monotonic() + float(self.get_parameter("drain_timeout_s").value)
             last_count, last_change = self.received, time.monotonic()
             while time.monotonic() < limit:
-                executor.spin_once(timeout_sec=0.02)
+                self.hot.spin(0.02)
+                drain_executor(executor)
                 now = time.monotonic()
                 if self.received != last_count:
                     last_count, last_change = self.received, now

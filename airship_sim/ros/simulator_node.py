@@ -12,15 +12,25 @@ DiagnosticArray, one per tick: steps, clamped / ignored / timed-out commands, li
 Subscribes /airship/actuator_cmd (sensor_msgs/JointState, ``header.stamp`` = the state time it
 answers).
 
-Every tick k (t_k = k / control_rate_hz) the node publishes /clock, then the actuators, wind,
-gust and odometry of t_k. Modes:
+Every tick k (t_k = k / control_rate_hz) the node publishes /clock, then the actuators, wind
+and odometry of t_k (the controller's trigger, last), then the gust and the tick's diagnostics.
+Modes:
 
 - ``lockstep``: wait for a command stamped t_k, then advance to t_{k+1}: deterministic and as
-  fast as the controller answers. After ``command_timeout_s`` (wall) without it the last
-  command is held, the tick advanced and the timeout reported. Commands with another stamp are
-  counted (stale) and ignored.
-- ``realtime``: a wall-clock timer at the control rate (times ``rate_factor``) advances with
-  the latest command received, whatever its stamp.
+  fast as the controller answers. The command of tick 0 is waited for without a limit (a
+  controller's first cycle may be long: compilation, a first solve; the job's own wall-clock
+  timeout is the guard). Later, after ``command_timeout_s`` (wall) without the tick's command
+  the last command is held, the tick advanced and the timeout reported; 0 waits for ever (a
+  run that never depends on wall time: a controller restarted mid-run takes over at the tick
+  where it stopped). While waiting, the tick's state is re-published every ``republish_s``
+  (wall) so that a controller that (re)started late gets it; the same stamp, so a command
+  answers it alike. Commands with another stamp are counted (stale) and ignored.
+- ``realtime``: ticks at the control rate (times ``rate_factor``) on the wall clock, each
+  advanced with the latest command received, whatever its stamp.
+
+The command subscription is on the node's hot lane (airship_sim.ros.common.HotLane): the wait
+for the command, the timeout and the realtime ticks are handled in ``spin_hot``, not by executor
+timers, so a lock-step tick costs the integration and a few publishes.
 
 A command entry that is NaN is ignored (the previous value kept); one out of the scenario's
 actuator limits is clamped; both are reported in the diagnostics, never a crash. At touchdown
@@ -56,6 +66,7 @@ from airship_sim.simulation import IDX, AirshipSimulator, Command, SimStep
 from . import messages as m
 from .common import (
     ConfigError,
+    HotLane,
     check_ranges,
     config_dir,
     float_range,
@@ -136,8 +147,13 @@ class SimulatorNode(Node):
             description="DT integrator tolerance", floating_point_range=float_range(1e-16, 1e-3),
             **ro))
         self.declare_parameter("command_timeout_s", 2.0, ParameterDescriptor(
-            description="lockstep: wall time to wait for a tick's command before holding the "
-                        "last one [s]", floating_point_range=float_range(0.001, 600.0)))
+            description="lockstep: wall time to wait for a tick's command (after tick 0) "
+                        "before holding the last one [s]; 0: wait for ever",
+            floating_point_range=float_range(0.0, 3600.0)))
+        self.declare_parameter("republish_s", 1.0, ParameterDescriptor(
+            description="lockstep: while waiting for a command, re-publish the tick's state "
+                        "this often [s] (a late or restarted controller gets it)",
+            floating_point_range=float_range(0.01, 3600.0)))
         self.declare_parameter("rate_factor", 1.0, ParameterDescriptor(
             description="realtime: sim seconds per wall second",
             floating_point_range=float_range(0.01, 100.0), **ro))
@@ -194,23 +210,32 @@ class SimulatorNode(Node):
         self.pub_events = self.create_publisher(String, "/airship/events", q("/airship/events"))
         self.pub_diag = self.create_publisher(DiagnosticArray, "/airship/sim_diagnostics",
                                               q("/airship/sim_diagnostics"))
-        self.create_subscription(JointState, "/airship/actuator_cmd", self._on_command,
-                                 q("/airship/actuator_cmd", depth=100))
+        self.hot = HotLane(self)
+        self.hot.subscribe(JointState, "/airship/actuator_cmd", self._on_command,
+                           q("/airship/actuator_cmd", depth=100))
 
         self.tick = 0
         self.t_ns = 0
         self.started = False
         self.finished = False
         self.counts = {"commands_received": 0, "commands_clamped": 0, "commands_ignored": 0,
-                       "command_timeouts": 0, "stale_commands": 0, "malformed_commands": 0}
+                       "command_timeouts": 0, "stale_commands": 0, "malformed_commands": 0,
+                       "state_republished": 0}
         self._problems: list[str] = []
         self._last_step: SimStep | None = None
+        self._wind = (0.0, 0.0)
         self._t_start = time.monotonic()
         self._t_published = 0.0
+        self._t_republished = 0.0
+        self._next_tick = 0.0
         self._wall0 = 0.0
+        self._exit_on_touchdown = bool(p("exit_on_touchdown").value)
+        self._command_timeout = float(p("command_timeout_s").value)
+        self._republish = float(p("republish_s").value)
+        self._realtime_period = self.period_ns * 1e-9 / float(p("rate_factor").value)
+        self._state_msgs: tuple[Any, ...] = ()
         self._clock = steady_clock()
         self._ready_timer = self.create_timer(0.02, self._check_ready, clock=self._clock)
-        self._tick_timer: Any = None
         self.get_logger().info(
             f"scenario {sc.name} ({path}), {self.mode}, {sc.control_rate_hz} Hz, "
             f"integrator {self.sim.integrator}")
@@ -231,6 +256,12 @@ class SimulatorNode(Node):
                 except ValueError as exc:
                     return SetParametersResult(successful=False, reason=str(exc))
         reason = check_ranges(self, params)
+        if reason is None:
+            for prm in params:
+                if prm.name == "command_timeout_s":
+                    self._command_timeout = float(prm.value)
+                elif prm.name == "republish_s":
+                    self._republish = float(prm.value)
         return SetParametersResult(successful=reason is None, reason=reason or "")
 
     # -- start ----------------------------------------------------------------------------------
@@ -255,12 +286,47 @@ class SimulatorNode(Node):
         self.destroy_timer(self._ready_timer)
         self.started = True
         self._wall0 = time.monotonic()
+        self._next_tick = self._wall0 + self._realtime_period
         self._publish_state(self.sim.reset())
-        if self.mode == "lockstep":
-            self._tick_timer = self.create_timer(0.005, self._check_timeout, clock=self._clock)
-        else:
-            period = self.period_ns * 1e-9 / float(self.get_parameter("rate_factor").value)
-            self._tick_timer = self.create_timer(period, self._realtime_tick, clock=self._clock)
+        self._publish_after_state()
+
+    # -- the hot path: commands, timeout, realtime ticks -------------------------------------
+    def spin_hot(self, timeout_s: float) -> None:
+        """Wait at most ``timeout_s`` for commands and handle them; time out a lock-step tick
+        or run the realtime tick when due (called by run_node between executor drains)."""
+        if not self.started or self.finished:
+            self.hot.spin(timeout_s)
+            return
+        now = time.monotonic()
+        if self.mode == "realtime":
+            self.hot.spin(min(timeout_s, max(self._next_tick - now, 0.0)))
+            now = time.monotonic()
+            if now >= self._next_tick and not self.finished:
+                self._next_tick += self._realtime_period
+                if self._next_tick < now - self._realtime_period:  # far behind: skip ahead
+                    self._next_tick = now + self._realtime_period
+                self._advance(self._latest)
+            return
+        due = self._t_republished + self._republish
+        if self._command_timeout > 0 and self.tick > 0:
+            due = min(due, self._t_published + self._command_timeout)
+        tick = self.tick
+        self.hot.spin(min(timeout_s, max(due - now, 0.0)))
+        if self.tick != tick or self.finished:
+            return
+        now = time.monotonic()
+        if self._command_timeout > 0 and self.tick > 0 \
+                and now - self._t_published >= self._command_timeout:
+            self.counts["command_timeouts"] += 1
+            self._problems.append(f"no command for t = {self.t_ns * 1e-9:.3f} s within "
+                                  f"{self._command_timeout:g} s: holding the last command")
+            self._advance(None)
+        elif now - self._t_republished >= self._republish:
+            self.counts["state_republished"] += 1
+            for pub, msg in zip((self.pub_clock, self.pub_act, self.pub_wind, self.pub_odom),
+                                self._state_msgs, strict=True):
+                pub.publish(msg)
+            self._t_republished = now
 
     # -- publishing -------------------------------------------------------------------------------
     def _thrusts(self, x: Any) -> tuple[float, float]:
@@ -268,25 +334,35 @@ class SimulatorNode(Node):
         return (self._side_engines * x[IDX["lever_side"]] * tmax, x[IDX["lever_rear"]] * tmax)
 
     def _publish_state(self, step: SimStep) -> None:
+        """/clock, actuators, wind and odometry of the step (odometry last: the trigger)."""
         ns = self.tick * self.period_ns if step.outcome == "running" else m.s_to_ns(step.t)
         self.t_ns = ns
         x = step.state
-        self.pub_clock.publish(m.clock_msg(ns))
         ts, tr = self._thrusts(x)
-        self.pub_act.publish(m.actuators_to_joint_state(ns, m.ActuatorState(
-            mu_side=float(x[IDX["mu_side"]]), mu_rear=float(x[IDX["mu_rear"]]),
-            lever_side=float(x[IDX["lever_side"]]), lever_rear=float(x[IDX["lever_rear"]]),
-            thrust_side=ts, thrust_rear=tr, elevator=self.applied.elevator)))
         info = self.sim.control_info()
-        self.pub_wind.publish(m.vector3_from_wind(ns, info.wind_u, info.wind_w,
+        self._wind = (info.wind_u, info.wind_w)
+        msgs = (
+            m.clock_msg(ns),
+            m.actuators_to_joint_state(ns, m.ActuatorState(
+                mu_side=float(x[IDX["mu_side"]]), mu_rear=float(x[IDX["mu_rear"]]),
+                lever_side=float(x[IDX["lever_side"]]), lever_rear=float(x[IDX["lever_rear"]]),
+                thrust_side=ts, thrust_rear=tr, elevator=self.applied.elevator)),
+            m.vector3_from_wind(ns, info.wind_u, info.wind_w, frame_id=self.world),
+            m.odometry_from_state(ns, m.BodyState(
+                u=float(x[IDX["u"]]), w=float(x[IDX["w"]]), q=float(x[IDX["q"]]),
+                x_e=float(x[IDX["x_e"]]), z_e=float(x[IDX["z_e"]]),
+                theta=float(x[IDX["theta"]])), frame_id=self.world, child_frame_id=self.body))
+        for pub, msg in zip((self.pub_clock, self.pub_act, self.pub_wind, self.pub_odom), msgs,
+                            strict=True):
+            pub.publish(msg)
+        self._state_msgs = msgs
+        self._t_published = self._t_republished = time.monotonic()
+
+    def _publish_after_state(self) -> None:
+        """The gust of the tick just published (off the controller's critical path)."""
+        ug, wg = self._wind
+        self.pub_gust.publish(m.vector3_from_wind(self.t_ns, ug - self._mean_ug, wg,
                                                   frame_id=self.world))
-        self.pub_gust.publish(m.vector3_from_wind(ns, info.wind_u - self._mean_ug, info.wind_w,
-                                                  frame_id=self.world))
-        body = m.BodyState(**{n: float(x[IDX[n]]) for n in ("u", "w", "q", "x_e", "z_e",
-                                                              "theta")})
-        self.pub_odom.publish(m.odometry_from_state(ns, body, frame_id=self.world,
-                                                    child_frame_id=self.body))
-        self._t_published = time.monotonic()
 
     def _publish_diagnostics(self, step: SimStep) -> None:
         level = m.WARN if self._problems else m.OK
@@ -317,20 +393,6 @@ class SimulatorNode(Node):
             return
         self._advance(cmd)
 
-    def _check_timeout(self) -> None:
-        if self.finished or not self.started:
-            return
-        timeout = float(self.get_parameter("command_timeout_s").value)
-        if time.monotonic() - self._t_published >= timeout:
-            self.counts["command_timeouts"] += 1
-            self._problems.append(f"no command for t = {self.t_ns * 1e-9:.3f} s within "
-                                  f"{timeout:g} s: holding the last command")
-            self._advance(None)
-
-    def _realtime_tick(self) -> None:
-        if not self.finished:
-            self._advance(self._latest)
-
     def _advance(self, cmd: m.ActuatorCommand | None) -> None:
         if cmd is not None:
             safe, problems = m.sanitize_command(cmd, self.last_cmd, self.limits)
@@ -359,6 +421,7 @@ class SimulatorNode(Node):
                     "mass_kg": self.scenario.ballast_drop.mass
                     if self.scenario.ballast_drop else 0.0}))
         self._publish_state(step)
+        self._publish_after_state()
         self._publish_diagnostics(step)
         if step.outcome == "touchdown":
             figures = touchdown_figures(self.sim, step)
@@ -375,7 +438,7 @@ class SimulatorNode(Node):
 
     # -- run_node hooks ---------------------------------------------------------------------------
     def done(self) -> bool:
-        return self.finished and bool(self.get_parameter("exit_on_touchdown").value)
+        return self.finished and self._exit_on_touchdown
 
     def finish(self, executor: SingleThreadedExecutor | None) -> None:
         """Let the last messages (the touchdown event) leave before the node goes away."""
