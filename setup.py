@@ -37,6 +37,7 @@ setup(
             "airship_controller = airship_dt_control.ros.controller_node:main",
             "run_landing = airship_dt_control.ros.run_landing:main",
             "replay_check = airship_dt_control.ros.replay_check:main",
+            "landing_campaign = airship_dt_control.campaign:main",
         ],
     },
 )
