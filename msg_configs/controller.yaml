@@ -10,6 +10,7 @@ controller:
     stale_timeout_s: 1.0          # [s] sim time without a state: stale (last command held)
     stale_wall_s: 5.0             # [s] wall time without a state: stale
     path_every: 10                # publish the predicted path every n-th cycle (0: never)
+    warm_up: true                 # one throwaway cycle before subscribing (compiles kernels)
 /**:
   ros__parameters:
     use_sim_time: true            # every node but the simulator runs on /clock

@@ -9,6 +9,8 @@ simulator:
     integrator: dt                # dt (Taylor) | rk4 | dop853
     tol: 1.0e-12                  # DT integrator tolerance, 1e-16 .. 1e-3
     command_timeout_s: 2.0        # [s] lockstep: hold the last command after this wall time
+                                  #   (tick 0 waits without limit; 0: always wait for ever)
+    republish_s: 1.0              # [s] lockstep: re-publish the waiting tick's state this often
     rate_factor: 1.0              # realtime: sim seconds per wall second, 0.01 .. 100
     exit_on_touchdown: true       # exit 0 after touchdown (or the scenario's max_time)
     wait_for: ["/airship/odom:1"] # before tick 0: each /topic:N needs N subscribers

@@ -34,3 +34,33 @@ def descend(scenario: Any) -> Any:
         return Command(ini.side_swivel, 0.2, 0.0, 0.0, 0.0)
 
     return ctrl
+
+
+def _killed_at(inner: Any) -> Any:
+    """``inner`` (offline interface); in a process whose environment has
+    ``AIRSHIP_TEST_KILL_AT_S=t`` the process kills itself (SIGKILL, no clean-up) when asked for
+    the command at sim time t: a controller crash at an exact tick, for lock-step tests."""
+    import math
+    import os
+    import signal
+
+    kill_at = float(os.environ.get("AIRSHIP_TEST_KILL_AT_S", "nan"))
+
+    def ctrl(t: float, x: Any, info: Any) -> Any:
+        if math.isfinite(kill_at) and t >= kill_at - 1e-9:
+            os.kill(os.getpid(), signal.SIGKILL)
+        return inner(t, x, info)
+
+    return ctrl
+
+
+def baseline_killable(scenario: Any) -> Any:
+    """The baseline controller, killed at AIRSHIP_TEST_KILL_AT_S (see :func:`_killed_at`)."""
+    from airship_dt_control.ros.controllers import build_controller
+
+    return _killed_at(build_controller("baseline", scenario))
+
+
+def descend_killable(scenario: Any) -> Any:
+    """:func:`descend`, killed at AIRSHIP_TEST_KILL_AT_S (see :func:`_killed_at`)."""
+    return _killed_at(descend(scenario))

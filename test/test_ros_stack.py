@@ -2,7 +2,9 @@
 
 The plumbing is tested with a test controller (test/ros_test_controllers.py: a constant
 descent command) on the short landing, so it does not depend on the synthesis library's speed
-or tuning; it touches down, outside the touchdown limits (run_landing exits 1 for that).
+or tuning; it touches down, outside the touchdown limits (run_landing exits 1 for that). A
+landing within the limits, and a controller killed and restarted mid-landing, are in
+test_ros_landing.py (the baseline controller).
 """
 
 from __future__ import annotations
@@ -112,57 +114,38 @@ def test_reference_bag_replays() -> None:
 
 
 def test_sigint_mid_run_gives_clean_exits(tmp_path: Path) -> None:
+    """Simulator (real time), controller and recorder stopped by SIGINT mid-run: exit 0, no
+    traceback, and the recorder's bag is closed and readable."""
+    from airship_sim.bag import BagReader
+
     domain = domain_id()
     env = _env(domain)
-    args = ["--params-file", str(REPO / "msg_configs/controller.yaml"),
-            "-p", f"controller:={CONTROLLER}", "-p", f"scenario:={SCENARIO}"]
-    ctl = subprocess.Popen([sys.executable, "-m", "airship_dt_control.ros.controller_node",
-                            "--ros-args", *args], env=env, cwd=str(REPO), text=True,
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    sim = subprocess.Popen([sys.executable, "-m", "airship_sim.ros.simulator_node",
-                            "--ros-args", "--params-file",
-                            str(REPO / "msg_configs/simulator.yaml"), "-p",
-                            f"scenario:={SCENARIO}", "-p", "mode:=realtime"],
-                           env=env, cwd=str(REPO), text=True, stdout=subprocess.PIPE,
-                           stderr=subprocess.PIPE)
-    time.sleep(6.0)
-    assert sim.poll() is None and ctl.poll() is None
-    for p in (sim, ctl):
-        code, _out, err = stop(p)
-        assert code == 0, err
-        assert "Traceback" not in err
 
+    def start(module: str, *args: str) -> subprocess.Popen[str]:
+        return subprocess.Popen([sys.executable, "-m", module, "--ros-args", *args], env=env,
+                                cwd=str(REPO), text=True, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE)
 
-def test_controller_killed_and_restarted_still_lands(tmp_path: Path) -> None:
-    domain = domain_id()
-    env = _env(domain)
-    args = ["--ros-args", "--params-file", str(REPO / "msg_configs/controller.yaml"),
-            "-p", f"controller:={CONTROLLER}", "-p", f"scenario:={SCENARIO}"]
-
-    def controller() -> subprocess.Popen[str]:
-        return subprocess.Popen([sys.executable, "-m", "airship_dt_control.ros.controller_node",
-                                 *args], env=env, cwd=str(REPO), text=True,
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-
-    ctl = controller()
-    sim = subprocess.Popen([sys.executable, "-m", "airship_sim.ros.simulator_node",
-                            "--ros-args", "--params-file",
-                            str(REPO / "msg_configs/simulator.yaml"), "-p",
-                            f"scenario:={SCENARIO}", "-p", "mode:=realtime",
-                            "-p", "rate_factor:=4.0"],
-                           env=env, cwd=str(REPO), text=True, stdout=subprocess.PIPE,
-                           stderr=subprocess.PIPE)
+    rec = start("airship_sim.ros.recorder_node", "-p", f"output_dir:={tmp_path}",
+                "-p", "run_name:=sigint", "-p", "discovery_period_s:=0.05")
+    ctl = start("airship_dt_control.ros.controller_node",
+                "--params-file", str(REPO / "msg_configs/controller.yaml"),
+                "-p", f"controller:={CONTROLLER}", "-p", f"scenario:={SCENARIO}")
+    sim = start("airship_sim.ros.simulator_node",
+                "--params-file", str(REPO / "msg_configs/simulator.yaml"),
+                "-p", f"scenario:={SCENARIO}", "-p", "mode:=realtime",
+                "-p", "wait_for:=['/airship/odom:2', '/airship/actuator_cmd:1']")
+    procs = {"simulator": sim, "controller": ctl, "recorder": rec}
     try:
-        time.sleep(3.0)
-        ctl.kill()
-        ctl.communicate()
-        time.sleep(1.0)
-        ctl = controller()
-        assert wait_for(lambda: sim.poll() is not None, 60.0), "no touchdown"
-        out, err = sim.communicate()
-        assert sim.returncode == 0, err
-        assert "touchdown at t =" in err + out
+        assert wait_for(lambda: (tmp_path / "sigint").is_dir(), 30.0)
+        time.sleep(6.0)
+        for name, p in procs.items():
+            assert p.poll() is None, f"{name} exited early: {p.communicate()}"
     finally:
-        stop(ctl)
-        if sim.poll() is None:
-            stop(sim)
+        results = {name: stop(p, 30.0) for name, p in procs.items()}
+    for name, (code, _out, err) in results.items():
+        assert code == 0, f"{name}: {err}"
+        assert "Traceback" not in err, f"{name}: {err}"
+    reader = BagReader(tmp_path / "sigint")
+    assert reader.topics["/airship/odom"].message_count > 5
+    assert int(reader.metadata["custom_data"]["messages_dropped"]) == 0

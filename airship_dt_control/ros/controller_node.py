@@ -90,6 +90,24 @@ class StatePairing:
         return None
 
 
+def warm_up(kind: str, scenario: Scenario) -> tuple[float, str]:
+    """One cycle of a throwaway controller of ``kind`` at the scenario's initial state, so
+    that compilation (numba kernels, caches) happens before the run; (wall time [s], a note:
+    empty, or why the warm-up failed, which is not an error: the run then pays for it)."""
+    t0 = time.monotonic()
+    try:
+        from airship_sim.simulation import AirshipSimulator
+
+        sim = AirshipSimulator(scenario)
+        step = sim.reset()
+        adapter = ControllerAdapter(build_controller(kind, scenario), path_every=0)
+        adapter(step.t, step.state, sim.control_info())
+        note = ""
+    except Exception as exc:  # the real controller reports its own failures per cycle
+        note = f", failed: {exc}"
+    return time.monotonic() - t0, note
+
+
 def model_state(body: m.BodyState, act: m.ActuatorState) -> np.ndarray:
     """The state vector (airship_sim.dynamics.STATE_NAMES order)."""
     d = m.full_state(body, act)
@@ -116,6 +134,10 @@ class ControllerNode(Node):
         self.declare_parameter("path_every", 10, ParameterDescriptor(
             description="publish the predicted path every n-th cycle (0: never)",
             integer_range=int_range(0, 100000)))
+        self.declare_parameter("warm_up", True, ParameterDescriptor(
+            description="before subscribing, run one cycle of a throwaway controller at the "
+                        "scenario's initial state (compiles its kernels outside the run)",
+            **ro))
         p = self.get_parameter
         path = resolve_scenario(str(p("scenario").value))
         kind = str(p("controller").value)
@@ -125,6 +147,7 @@ class ControllerNode(Node):
                                              path_every=int(p("path_every").value))
         except (SimConfigError, OSError, ValueError) as exc:
             raise ConfigError(f"controller {kind!r}, scenario {path}: {exc}") from None
+        warm = warm_up(kind, self.scenario) if bool(p("warm_up").value) else None
         self.kind = kind
         self.period_ns = int(round(1e9 / self.scenario.control_rate_hz))
         ini = self.scenario.initial
@@ -156,7 +179,9 @@ class ControllerNode(Node):
         self.last_cmd_msg: JointState | None = None
         self.repeated = 0
         self._stale_timer = self.create_timer(0.2, self._check_stale, clock=steady_clock())
-        self.get_logger().info(f"controller {kind} for scenario {self.scenario.name}")
+        self.get_logger().info(
+            f"controller {kind} for scenario {self.scenario.name}"
+            + ("" if warm is None else f" (warm-up {warm[0]:.2f} s{warm[1]})"))
 
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
         reason = check_ranges(self, params)

@@ -1,8 +1,10 @@
 """Controller plumbing shared by the controller node and the replay check (pure, no rclpy).
 
 - :func:`build_controller`: ``"dt"`` (airship_dt_control.synthesis.DTLandingController),
-  ``"baseline"`` (airship_dt_control.synthesis.baseline), or ``"package.module:factory"``
-  (any factory ``f(scenario) -> controller``; tests use this for their own controllers).
+  ``"baseline"`` (``airship_dt_control.synthesis.factory.make_controller("baseline", sc)``
+  when that module exists, else airship_dt_control.synthesis.baseline's factory), or
+  ``"package.module:factory"`` (any factory ``f(scenario) -> controller``; tests use this for
+  their own controllers).
 - :class:`ControllerAdapter`: one control cycle on whichever interface the controller has:
   the offline interface ``controller(t, state, info) -> Command`` (airship_sim.simulation), or
   the DT controller's ``commands(t, state) -> dict`` with ``last_report``,
@@ -41,6 +43,13 @@ def build_controller(kind: str, scenario: Scenario) -> Any:
 
         return DTLandingController(scenario)
     if kind == "baseline":
+        try:
+            factory_mod = importlib.import_module("airship_dt_control.synthesis.factory")
+        except ImportError:
+            factory_mod = None
+        make = getattr(factory_mod, "make_controller", None)
+        if make is not None:
+            return make("baseline", scenario)
         try:
             mod = importlib.import_module("airship_dt_control.synthesis.baseline")
         except ImportError as exc:

@@ -6,11 +6,12 @@
 Reads /airship/odom, /airship/actuators, /airship/wind and /airship/events from the bag
 (airship_sim.bag.reader; CDR deserialized with rclpy.serialization into the same message
 classes the nodes use, so the conversions are the nodes' own), rebuilds each tick's model state
-exactly as the controller node does, calls a fresh controller of the same kind in stamp order,
-and compares its commands with the recorded /airship/actuator_cmd of the same stamp. Controller
-and scenario default to what the bag's summary.json names (else dt / the default landing).
-Prints the max absolute difference per entry; exit 0 when it is within ``--tolerance``,
-1 otherwise, 2 on bad input.
+exactly as the controller node does, calls a fresh controller of the same kind in stamp order
+(once per stamp: a state the simulator re-published while it waited counts once), and compares
+its commands with the recorded /airship/actuator_cmd of the same stamp. Controller and
+scenario default to what the bag's summary.json names (else dt / the default landing). Prints
+the max absolute difference per entry; exit 0 when it is within ``--tolerance``, 1 otherwise,
+2 on bad input.
 """
 
 from __future__ import annotations
@@ -64,6 +65,7 @@ def replay(bag: str | Path, controller: str, scenario: Scenario,
     states: list[tuple[int, Any]] = []
     drops: list[float] = []
     pairing = StatePairing()
+    seen: set[int] = set()
     for msg in reader.messages(topics):
         obj = des(msg.data, msg.msgtype)
         if msg.topic == "/airship/events":
@@ -80,8 +82,11 @@ def replay(bag: str | Path, controller: str, scenario: Scenario,
         else:
             ns, ug, wg = m.wind_from_vector3(obj)
             kind, val = "wind", (ug, wg)
+        if ns in seen:
+            continue
         parts = pairing.add(ns, kind, val)
         if parts is not None:
+            seen.add(ns)
             states.append((ns, parts))
     states.sort(key=lambda s: s[0])
     adapter = ControllerAdapter(build_controller(controller, scenario), path_every=0)

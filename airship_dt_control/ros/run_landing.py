@@ -1,12 +1,16 @@
 """The main job: one landing with simulator, controller and recorder as separate processes.
 
 ``run_landing [--scenario F] [--controller dt|baseline|pkg.mod:factory] [--run-name N]
-[--realtime] [--timeout S] [--output-dir bags]``
+[--realtime] [--timeout S] [--command-timeout S] [--output-dir bags]``
 
 Starts the recorder, the controller and the simulator (``python -m`` with this interpreter),
 each with ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a ROS_DOMAIN_ID of the run's own (the
 user's ROS_DOMAIN_ID when set); the simulator waits until the controller and the recorder
-subscribe, runs lock-step (or real time with --realtime) and exits at touchdown. Then the
+subscribe, runs lock-step (or real time with --realtime) and exits at touchdown. In lock-step the
+simulator waits for the first command without a limit and for each later one at most
+``--command-timeout`` seconds of wall time (default 30 s with the DT controller, whose cycles
+can be long, 2 s otherwise; 0: wait for ever, the run then never depends on wall time) before
+it holds the last command. Then the
 controller and the recorder get SIGINT, the bag is read back and ``<bag>/summary.json``,
 ``trajectory.png`` and ``actuators.png`` are written beside it, and a summary printed.
 
@@ -84,6 +88,7 @@ def summarize_bag(bag: str | os.PathLike[str], scenario: Scenario) -> dict[str, 
     clock_ns = 0
     clock_monotonic = True
     counts = {name: info.message_count for name, info in reader.topics.items()}
+    last_sim_diag: Any = None
     for msg in reader.messages():
         if msg.topic == "/airship/events":
             ev = json.loads(store.deserialize_cdr(msg.data, msg.msgtype).data)
@@ -105,11 +110,21 @@ def summarize_bag(bag: str | os.PathLike[str], scenario: Scenario) -> dict[str, 
                 if not (lo - 1e-9 <= v <= hi + 1e-9):
                     exceeded += 1
                     break
+        elif msg.topic == "/airship/sim_diagnostics":
+            last_sim_diag = msg
         elif msg.topic == "/clock":
             c = store.deserialize_cdr(msg.data, msg.msgtype).clock
             ns = int(c.sec) * 10**9 + int(c.nanosec)
             clock_monotonic = clock_monotonic and ns >= clock_ns
             clock_ns = max(clock_ns, ns)
+    sim_counts: dict[str, int] = {}
+    if last_sim_diag is not None:  # the simulator's counters as of its last tick
+        d = store.deserialize_cdr(last_sim_diag.data, last_sim_diag.msgtype)
+        for st in d.status:
+            for kv in st.values:
+                if kv.key in ("commands_clamped", "commands_ignored", "command_timeouts",
+                              "stale_commands", "malformed_commands", "state_republished"):
+                    sim_counts[kv.key] = int(kv.value)
     custom = reader.metadata.get("custom_data") or {}
     td = touchdown or {}
     return {
@@ -132,6 +147,7 @@ def summarize_bag(bag: str | os.PathLike[str], scenario: Scenario) -> dict[str, 
         "events": [e.get("event") for e in events],
         "messages_recorded": reader.message_count,
         "messages_dropped": int(custom.get("messages_dropped", 0)),
+        "simulator_counts": sim_counts,
         "topic_counts": counts,
     }
 
@@ -166,8 +182,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--output-dir", default="bags", help="folder of the bag folders")
     ap.add_argument("--realtime", action="store_true", help="wall-clock rate, not lock-step")
     ap.add_argument("--timeout", type=float, default=1800.0, help="wall-clock limit [s]")
+    ap.add_argument("--command-timeout", type=float, default=None,
+                    help="lock-step: wall time to wait for a command before holding the last "
+                         "[s] (default 30 with --controller dt, else 2; 0: wait for ever)")
     ap.add_argument("--no-plot", action="store_true", help="skip the PNG plots")
     a = ap.parse_args(argv)
+    command_timeout = a.command_timeout
+    if command_timeout is None:
+        command_timeout = 30.0 if a.controller == "dt" else 2.0
+    if not 0.0 <= command_timeout <= 3600.0:
+        ap.error("--command-timeout must be in [0, 3600] s")
 
     from airship_sim.ros.simulator_node import resolve_scenario
 
@@ -204,7 +228,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     sim = _start("airship_sim.ros.simulator_node",
                  ["--params-file", str(CONFIG / "simulator.yaml"), "-p", f"scenario:={scen_path}",
                   "-p", f"mode:={'realtime' if a.realtime else 'lockstep'}",
-                  "-p", f"wait_for:={wait_for}", "-p", "ready_timeout_s:=600.0"], env,
+                  "-p", f"wait_for:={wait_for}", "-p", "ready_timeout_s:=600.0",
+                  "-p", f"command_timeout_s:={float(command_timeout)!r}"], env,
                  logs / "simulator.log")
     code = EXIT_OK
     message = ""
@@ -233,6 +258,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     summary = summarize_bag(bag, scenario)
     summary.update(run=run, bag=str(bag), controller=a.controller, scenario_file=str(scen_path),
                    mode="realtime" if a.realtime else "lockstep", wall_time_s=wall,
+                   command_timeout_s=command_timeout,
                    exit_codes=codes, domain_id=int(env["ROS_DOMAIN_ID"]))
     st = summary["sim_time_s"]
     loop = summary.get("loop_wall_time_s")

@@ -35,8 +35,10 @@ timers, so a lock-step tick costs the integration and a few publishes.
 A command entry that is NaN is ignored (the previous value kept); one out of the scenario's
 actuator limits is clamped; both are reported in the diagnostics, never a crash. At touchdown
 (or at the scenario's max_time) the event is published and, with ``exit_on_touchdown``, the node
-exits 0. Before tick 0 it waits (at most ``ready_timeout_s``) until every ``wait_for`` entry
-``/topic:N`` has N subscribers, so a recorder and a controller see the whole run.
+exits 0. Before tick 0 it runs one tick of a throwaway simulator (:func:`warm_up`: the
+integrator's kernel is compiled then, not inside the timed run) and waits (at most
+``ready_timeout_s``) until every ``wait_for`` entry ``/topic:N`` has N subscribers, so a
+recorder and a controller see the whole run.
 """
 
 from __future__ import annotations
@@ -129,6 +131,18 @@ def touchdown_figures(sim: AirshipSimulator, step: SimStep) -> dict[str, Any]:
             "altitude_m": float(-step.state[IDX["z_e"]])}
 
 
+def warm_up(scenario: Scenario, integrator: str, tol: float) -> float:
+    """One tick of a throwaway simulator of the scenario, so that the integrator's kernel is
+    compiled (or loaded from its cache) before tick 0, not inside the run; its wall time [s]."""
+    t0 = time.monotonic()
+    sim = AirshipSimulator(scenario, integrator=integrator, tol=tol)
+    ini = scenario.initial
+    sim.advance(1.0 / scenario.control_rate_hz,
+                Command(side_swivel=ini.side_swivel, side_lever=ini.side_lever,
+                        rear_swivel=ini.rear_swivel, rear_lever=ini.rear_lever, elevator=0.0))
+    return time.monotonic() - t0
+
+
 class SimulatorNode(Node):
     """The simulator; see the module docstring."""
 
@@ -181,6 +195,7 @@ class SimulatorNode(Node):
             self.sim = AirshipSimulator(self.scenario, integrator=str(p("integrator").value),
                                         tol=float(p("tol").value))
             self.wait_for = parse_wait_for(list(p("wait_for").value or []))
+            warm_up_s = warm_up(self.scenario, str(p("integrator").value), float(p("tol").value))
         except (SimConfigError, OSError, ValueError) as exc:
             raise ConfigError(f"scenario {path}: {exc}") from None
         sc = self.scenario
@@ -238,7 +253,7 @@ class SimulatorNode(Node):
         self._ready_timer = self.create_timer(0.02, self._check_ready, clock=self._clock)
         self.get_logger().info(
             f"scenario {sc.name} ({path}), {self.mode}, {sc.control_rate_hz} Hz, "
-            f"integrator {self.sim.integrator}")
+            f"integrator {self.sim.integrator} (warm-up {warm_up_s:.2f} s)")
 
     # -- parameters ---------------------------------------------------------------------------
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
