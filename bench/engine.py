@@ -15,7 +15,9 @@ Measured in one process (times are best of N with time.perf_counter):
   (``Model.rhs_float``, plain Python);
 * batch throughput (``propagate_batch`` of 1000 trajectories);
 * sensitivity cost: a propagation with Sensitivity(states='all', params=[3])
-  over a plain one;
+  over a plain one (``sensitivity_cost_in_propagations``, 9 directions); also
+  with the 3 parameters only and with 8 parameters (the size of a synthesis
+  problem's control vector, ``sensitivity_cost_8_params``);
 * kernel build time, cold (a fresh AIRSHIP_DT_CACHE_DIR, in a subprocess)
   and from the cache (a second subprocess on the same directory).
 
@@ -46,6 +48,7 @@ __all__ = ["bench_engine"]
 
 T_END = 300.0
 SENS_PARAMS = ("thrust", "mu", "c_mq")
+SENS_PARAMS_8 = ("thrust", "mu", "mass", "m_u", "m_w", "i_y", "c_mq", "c_m_alpha")
 
 
 def _best(fn: Callable[[], Any], repeats: int, min_time: float = 0.0) -> float:
@@ -216,6 +219,7 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
         out[f"rk4_lenient_steps_at_{key}"] = r_t["n_steps"]
         out[f"dt_ms_at_{key}"] = d["seconds"] * 1e3
         out[f"dt_kernel_ms_at_{key}"] = d["kernel_seconds"] * 1e3
+        out[f"dt_call_overhead_us_at_{key}"] = (d["seconds"] - d["kernel_seconds"]) * 1e6
         out[f"dt_error_at_{key}"] = d["error"]
         out[f"dt_steps_at_{key}"] = d["n_steps"]
         out[f"rk4_ms_at_{key}"] = r["seconds"] * 1e3
@@ -279,13 +283,25 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
         ta.state, ta.time = v.x0, 0.0
         ta.propagate_until(T_END, sensitivities=sens_p)
 
+    sens_8 = dt.Sensitivity(params=SENS_PARAMS_8)
+
+    def params_8() -> None:
+        ta.state, ta.time = v.x0, 0.0
+        ta.propagate_until(T_END, sensitivities=sens_8)
+
+    params_8()
     plain_s = _best(plain, repeats, min_time=0.3)
     sens_s = _best(with_sens, repeats, min_time=0.3)
     sens_p_s = _best(params_only, repeats, min_time=0.3)
+    sens_8_s = _best(params_8, repeats, min_time=0.3)
     out["sensitivity_cost_params_only"] = sens_p_s / plain_s
     rows.append((f"sensitivities, {len(SENS_PARAMS)} parameters only",
                  f"{sens_p_s * 1e3:.4f} ms",
                  f"{out['sensitivity_cost_params_only']:.2f} propagations"))
+    out["sensitivity_cost_8_params"] = sens_8_s / plain_s
+    rows.append((f"sensitivities, {len(SENS_PARAMS_8)} parameters",
+                 f"{sens_8_s * 1e3:.4f} ms",
+                 f"{out['sensitivity_cost_8_params']:.2f} propagations"))
     n_dirs = v.model.n_states + len(SENS_PARAMS)
     out["sensitivity_cost_in_propagations"] = sens_s / plain_s
     out["sensitivity_directions"] = n_dirs
@@ -318,6 +334,7 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
             print(f"  {a:<{w0}}  {b:>{w1}}  {c}")
         targets = [("dt_vs_rk4_at_1e-12", 30.0, ">="), ("dt_vs_rk4_at_1e-8", 5.0, ">="),
                    ("dt_vs_dop853", 100.0, ">="), ("sensitivity_cost_in_propagations", 3.0, "<="),
+                   ("sensitivity_cost_8_params", 3.0, "<="),
                    ("cached_build_s", 1.0, "<="), ("dt_ms_at_1e-12", 2 * 0.081, "<=")]
         print("  targets:")
         for key, bound, op in targets:

@@ -31,6 +31,7 @@ import numpy as np
 from numba import njit
 
 from airship_dt_control.dt._recurrences import *  # the generated _jet calls these
+from airship_dt_control.dt._recurrences import LANES
 
 # --- layout: replaced by the generated part of each kernel module ------------------------
 N_ROWS = 1          # rows of the coefficient array (graph nodes + hidden + quadratures)
@@ -49,13 +50,25 @@ KMAX_EXTRA = 0      # 1 when events or switches need the last order of every nod
 
 
 @njit(cache=True)
-def _jet(c, d, nd, order, sw, lock):  # pragma: no cover - replaced in kernels
+def _jet(c, order, sw, lock):  # pragma: no cover - replaced in kernels
     raise RuntimeError("the driver template is not a kernel")
 
 
 @njit(cache=True)
-def _init_consts(c, d, nd):  # pragma: no cover - replaced in kernels
+def _jet_d(c, d, nd, order, sw):  # pragma: no cover - replaced in kernels
     raise RuntimeError("the driver template is not a kernel")
+
+
+@njit(cache=True)
+def _init_consts(c, d4, nb):  # pragma: no cover - replaced in kernels
+    raise RuntimeError("the driver template is not a kernel")
+
+
+@njit(cache=True)
+def _lanes(d):
+    """The view d4[i, k, block, lane] of d[i, k, direction] that the ``*_d``
+    recurrences take (the directions are a multiple of LANES)."""
+    return d.reshape((d.shape[0], d.shape[1], d.shape[2] // LANES, LANES))
 
 
 # --- polynomial helpers -----------------------------------------------------------------
@@ -118,21 +131,77 @@ N_SAMPLES = 8  # samples of an event polynomial per step, to bracket its zeros
 
 
 @njit(cache=True)
+def _bracket(c, row, order, h, sgn0, direction):
+    """The first of the N_SAMPLES sample intervals of (0, h] where the series of
+    ``row`` leaves the sign sgn0, if that crossing is in ``direction`` (+1 up,
+    -1 down, 0 either). Returns (found, tau_lo, tau_hi).
+
+    The eight samples ``tau = h m / N_SAMPLES`` are evaluated by Horner's rule
+    as eight independent chains (the same arithmetic as :func:`_poly` for each
+    of them, so the same values, without its serial latency)."""
+    t1 = h * 1 / N_SAMPLES
+    t2 = h * 2 / N_SAMPLES
+    t3 = h * 3 / N_SAMPLES
+    t4 = h * 4 / N_SAMPLES
+    t5 = h * 5 / N_SAMPLES
+    t6 = h * 6 / N_SAMPLES
+    t7 = h * 7 / N_SAMPLES
+    t8 = h * 8 / N_SAMPLES
+    cn = c[row, order]
+    v1 = cn
+    v2 = cn
+    v3 = cn
+    v4 = cn
+    v5 = cn
+    v6 = cn
+    v7 = cn
+    v8 = cn
+    for k in range(order - 1, -1, -1):
+        ck = c[row, k]
+        v1 = v1 * t1 + ck
+        v2 = v2 * t2 + ck
+        v3 = v3 * t3 + ck
+        v4 = v4 * t4 + ck
+        v5 = v5 * t5 + ck
+        v6 = v6 * t6 + ck
+        v7 = v7 * t7 + ck
+        v8 = v8 * t8 + ck
+    prev_tau = 0.0
+    for m in range(1, N_SAMPLES + 1):
+        if m == 1:
+            v, tau = v1, t1
+        elif m == 2:
+            v, tau = v2, t2
+        elif m == 3:
+            v, tau = v3, t3
+        elif m == 4:
+            v, tau = v4, t4
+        elif m == 5:
+            v, tau = v5, t5
+        elif m == 6:
+            v, tau = v6, t6
+        elif m == 7:
+            v, tau = v7, t7
+        else:
+            v, tau = v8, t8
+        if v * sgn0 < 0.0:
+            up = sgn0 < 0.0
+            if direction == 0 or (direction > 0 and up) or (direction < 0 and not up):
+                return True, prev_tau, tau
+            return False, 0.0, 0.0
+        prev_tau = tau
+    return False, 0.0, 0.0
+
+
+@njit(cache=True)
 def _first_crossing(c, row, order, h, sgn0, direction):
     """First tau in (0, h] where the series of ``row`` leaves the sign sgn0
     (crossing in ``direction``: +1 up, -1 down, 0 either). Returns
     (found, tau_on_old_side, tau_best)."""
-    prev_tau = 0.0
-    for m in range(1, N_SAMPLES + 1):
-        tau = h * m / N_SAMPLES
-        v = _poly(c, row, order, tau)
-        if v * sgn0 < 0.0:
-            up = sgn0 < 0.0
-            if direction == 0 or (direction > 0 and up) or (direction < 0 and not up):
-                lo, best = _refine_root(c, row, order, prev_tau, tau, sgn0)
-                return True, lo, best
-            return False, 0.0, 0.0
-        prev_tau = tau
+    found, lo, hi = _bracket(c, row, order, h, sgn0, direction)
+    if found:
+        lo, best = _refine_root(c, row, order, lo, hi, sgn0)
+        return True, lo, best
     return False, 0.0, 0.0
 
 
@@ -184,29 +253,32 @@ def _load_state(c, d, nd, x, xd, t):
 
 @njit(cache=True)
 def _init_call(c, d, nd, params, dparams):
-    """Once per call: clear the spectra, load the parameters, compute every
-    node that is constant over the call (literals, parameters and functions
-    of them only) at order 0."""
-    c[:, :] = 0.0
-    if nd > 0:
-        d[:, :, :] = 0.0
+    """Once per call: load the parameters, compute every node that is constant
+    over the call (literals, parameters and functions of them only) at order 0.
+
+    Nothing is cleared: every row of ``c`` and ``d`` keeps its role for the
+    kernel's life, and an entry is either written before it is read on every
+    step (time-varying nodes) or never written at all (orders > 0 of the
+    constant nodes, the derivatives of nodes that depend on no state and no
+    parameter), so it keeps the zero of its allocation (``np.zeros``)."""
     for j in range(PARAM_ROWS.shape[0]):
         r = PARAM_ROWS[j]
         c[r, 0] = params[j]
         for m in range(nd):
             d[r, 0, m] = dparams[j, m]
-    _init_consts(c, d, nd)
+    _init_consts(c, _lanes(d), nd // LANES)
 
 
 @njit(cache=True)
 def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_sgn,
-          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt):
+          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt, sw_br):
     """One Taylor step from (t, x). Updates x, xd, sw, lock, ev_last in place;
-    records non-terminal events. Returns (code, h, terminal_event_index, n_ev)."""
+    records non-terminal events. Returns (code, h, terminal_event_index, n_ev).
+    ``sw_br`` is work space (NSW, 2) for the switches' sample brackets."""
     # 1. spectra; a switch locked at the previous step's end keeps its branch
     for _attempt in range(2):
         _load_state(c, d, nd, x, xd, t)
-        _jet(c, d, nd, order, sw, lock)
+        _jet(c, order, sw, lock)
         # 2. step size
         h = h_fixed if h_fixed > 0.0 else _jorba_zou(c, order)
         if not (h > 0.0) or math.isnan(h):
@@ -229,14 +301,40 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
                     retry = True
         if not retry:
             break
-    # 3. zeros of switching conditions: the step never crosses a kink
+    # the derivatives of the spectra, with the branches now fixed (h is frozen)
+    if nd > 0:
+        _jet_d(c, d, nd, order, sw)
+    # 3. zeros of switching conditions: the step never crosses a kink. The first
+    # zero is the smallest refined zero > 0 (the first switch in index order on a
+    # tie). A zero lies in its sample bracket, so once one switch's zero z > 0 is
+    # known, a switch whose bracket starts after z cannot be first and is not
+    # refined: the same result as refining every switch, for less work.
     h_new = h
     sw_hit = -1
+    hb = math.inf
+    jb = -1
     for j in range(NSW):
-        found, lo, best = _first_crossing(c, SW_ROWS[j], order, h, sw[j], 0)
-        if found and lo < h_new and lo > 0.0:
-            h_new = lo
-            sw_hit = j
+        found, lo, hi = _bracket(c, SW_ROWS[j], order, h, sw[j], 0)
+        sw_br[j, 0] = lo if found else math.inf
+        sw_br[j, 1] = hi
+        if found and hi < hb:
+            hb = hi
+            jb = j
+    if jb >= 0:
+        bound = h
+        lo_b, best = _refine_root(c, SW_ROWS[jb], order, sw_br[jb, 0], sw_br[jb, 1], sw[jb])
+        if lo_b > 0.0:
+            bound = lo_b
+        for j in range(NSW):
+            if sw_br[j, 0] > bound:
+                continue
+            if j == jb:
+                lo = lo_b
+            else:
+                lo, best = _refine_root(c, SW_ROWS[j], order, sw_br[j, 0], sw_br[j, 1], sw[j])
+            if lo < h_new and lo > 0.0:
+                h_new = lo
+                sw_hit = j
     # terminal events
     ev_hit = -1
     tau_ev = 0.0
@@ -283,14 +381,26 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
     for s in range(NX):
         x[s] = _poly(c, STATE_ROWS[s], order, h_new)
     if nd > 0:
+        # the derivatives summed at h_new, LANES (= 4) independent Horner chains at once
+        d4 = _lanes(d)
         for s in range(NX):
             r = STATE_ROWS[s]
-            for m in range(nd):
-                acc = d[r, order, m]
+            for mb in range(nd // LANES):
+                a0 = d4[r, order, mb, 0]
+                a1 = d4[r, order, mb, 1]
+                a2 = d4[r, order, mb, 2]
+                a3 = d4[r, order, mb, 3]
                 for k in range(order - 1, -1, -1):
-                    acc = acc * h_new + d[r, k, m]
-                xd[s, m] = acc
-                for k in range(order + 1):
+                    a0 = a0 * h_new + d4[r, k, mb, 0]
+                    a1 = a1 * h_new + d4[r, k, mb, 1]
+                    a2 = a2 * h_new + d4[r, k, mb, 2]
+                    a3 = a3 * h_new + d4[r, k, mb, 3]
+                xd[s, LANES * mb] = a0
+                xd[s, LANES * mb + 1] = a1
+                xd[s, LANES * mb + 2] = a2
+                xd[s, LANES * mb + 3] = a3
+            for k in range(order + 1):
+                for m in range(nd):
                     tcd[s, k, m] = d[r, k, m]
         if ev_hit >= 0:
             # the event time moves with the parameters: d tau = -dg / g'
@@ -329,6 +439,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
     """
     _init_call(c, d, nd, params, dparams)
     ev_sgn = np.zeros(max(NEV, 1))
+    sw_br = np.empty((max(NSW, 1), 2))
     t = t0
     n_steps = 0
     n_ev = 0
@@ -355,7 +466,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
             break
         code, h, ev_hit, n_ev = _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw,
                                       lock, ev_last, ev_sgn, ev_buf_idx, ev_buf_t, n_ev,
-                                      tc, tcd, ev_dt)
+                                      tc, tcd, ev_dt, sw_br)
         if code == 3:
             outcome = 3
             break
@@ -410,7 +521,7 @@ def _propagate_batch(x_all, p_all, t0, t_end, tol, h_fixed, order, max_steps, sw
     from t0 to t_end; x_all is overwritten by the final states."""
     n = x_all.shape[0]
     c = np.zeros((N_ROWS, order + 1))
-    d = np.zeros((1, 1, 1))
+    d = np.zeros((1, 1, LANES))
     xd = np.zeros((NX, 1))
     dparams = np.zeros((max(PARAM_ROWS.shape[0], 1), 1))
     sw = np.ones(max(NSW, 1))
@@ -451,13 +562,13 @@ def _rhs_float(x, t, params, out):
     """f(t, x, p) on floats through the same graph (order 0 of the spectra):
     the compiled right-hand side used by the fixed-step RK4 comparator."""
     c = np.zeros((N_ROWS, 2))
-    d = np.zeros((1, 1, 1))
+    d = np.zeros((1, 1, LANES))
     dparams = np.zeros((max(PARAM_ROWS.shape[0], 1), 1))
     _init_call(c, d, 0, params, dparams)
     sw = np.ones(max(NSW, 1))
     lock = np.zeros(max(NSW, 1), dtype=np.int64)
     _load_state(c, d, 0, x, np.zeros((NX, 1)), t)
-    _jet(c, d, 0, 1, sw, lock)
+    _jet(c, 1, sw, lock)
     for s in range(NX):
         out[s] = c[STATE_ROWS[s], 1]
 
@@ -468,7 +579,7 @@ def _rk4_propagate(x, t0, t_end, h, params):
     right-hand side of the same model; the last step is shortened to t_end."""
     n = NX
     c = np.zeros((N_ROWS, 2))
-    d = np.zeros((1, 1, 1))
+    d = np.zeros((1, 1, LANES))
     xd = np.zeros((NX, 1))
     dparams = np.zeros((max(PARAM_ROWS.shape[0], 1), 1))
     _init_call(c, d, 0, params, dparams)
@@ -503,7 +614,7 @@ def _rk4_propagate(x, t0, t_end, h, params):
             _load_state(c, d, 0, xt, xd, ts)
             for j in range(NSW):
                 lock[j] = 0
-            _jet(c, d, 0, 1, sw, lock)
+            _jet(c, 1, sw, lock)
             kk = k1 if stage == 0 else (k2 if stage == 1 else (k3 if stage == 2 else k4))
             for s in range(n):
                 kk[s] = c[STATE_ROWS[s], 1]

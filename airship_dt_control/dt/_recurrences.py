@@ -9,10 +9,16 @@ that scale: sums term by term, products by Cauchy convolution, quotient,
 square root, power, exponential, logarithm, sine/cosine together, tangent,
 hyperbolic tangent, arc tangents.
 
-``d[i, k, m]`` holds the derivative of ``c[i, k]`` along seed direction m
-(forward-mode derivatives carried on the spectra). Each ``*_d`` function is
-the exact derivative of its primal recurrence; ``nd`` is the number of
-directions (0: no sensitivities).
+``d[i, k, m, l]`` holds the derivative of ``c[i, k]`` along seed direction
+``LANES m + l`` (forward-mode derivatives carried on the spectra): a 4-d view
+of the kernel's ``d[i, k, direction]``, whose directions are padded with zero
+seeds to ``nb`` blocks of ``LANES``. Each ``*_d`` function is the exact
+derivative of its primal recurrence, runs after it at the same order (the
+derivatives never feed the primal spectra) and works block by block with one
+accumulator per lane: the lanes are independent chains of the same
+arithmetic, at constant offsets, which the compiler keeps in registers and
+packs into SIMD operations (an accumulation in ``d`` itself over a runtime
+number of directions can do neither).
 
 Everything here is compiled by numba and called from the generated kernels
 (:mod:`.codegen`); it has no Python-level API.
@@ -29,6 +35,9 @@ from numba import njit
 
 _OPTS = {"cache": True, "nogil": True, "error_model": "numpy"}
 
+#: directions per block of the ``*_d`` recurrences
+LANES = 4
+
 
 # --- sums and scaling ---------------------------------------------------------
 
@@ -38,9 +47,16 @@ def add(c, i, a, b, k):
 
 
 @njit(**_OPTS)
-def add_d(c, d, nd, i, a, b, k):
-    for m in range(nd):
-        d[i, k, m] = d[a, k, m] + d[b, k, m]
+def add_d(c, d, nb, i, a, b, k):
+    for m in range(nb):
+        x0 = d[a, k, m, 0] + d[b, k, m, 0]
+        x1 = d[a, k, m, 1] + d[b, k, m, 1]
+        x2 = d[a, k, m, 2] + d[b, k, m, 2]
+        x3 = d[a, k, m, 3] + d[b, k, m, 3]
+        d[i, k, m, 0] = x0
+        d[i, k, m, 1] = x1
+        d[i, k, m, 2] = x2
+        d[i, k, m, 3] = x3
 
 
 @njit(**_OPTS)
@@ -49,9 +65,16 @@ def sub(c, i, a, b, k):
 
 
 @njit(**_OPTS)
-def sub_d(c, d, nd, i, a, b, k):
-    for m in range(nd):
-        d[i, k, m] = d[a, k, m] - d[b, k, m]
+def sub_d(c, d, nb, i, a, b, k):
+    for m in range(nb):
+        x0 = d[a, k, m, 0] - d[b, k, m, 0]
+        x1 = d[a, k, m, 1] - d[b, k, m, 1]
+        x2 = d[a, k, m, 2] - d[b, k, m, 2]
+        x3 = d[a, k, m, 3] - d[b, k, m, 3]
+        d[i, k, m, 0] = x0
+        d[i, k, m, 1] = x1
+        d[i, k, m, 2] = x2
+        d[i, k, m, 3] = x3
 
 
 @njit(**_OPTS)
@@ -60,9 +83,16 @@ def neg(c, i, a, k):
 
 
 @njit(**_OPTS)
-def neg_d(c, d, nd, i, a, k):
-    for m in range(nd):
-        d[i, k, m] = -d[a, k, m]
+def neg_d(c, d, nb, i, a, k):
+    for m in range(nb):
+        x0 = -d[a, k, m, 0]
+        x1 = -d[a, k, m, 1]
+        x2 = -d[a, k, m, 2]
+        x3 = -d[a, k, m, 3]
+        d[i, k, m, 0] = x0
+        d[i, k, m, 1] = x1
+        d[i, k, m, 2] = x2
+        d[i, k, m, 3] = x3
 
 
 @njit(**_OPTS)
@@ -72,11 +102,18 @@ def scale(c, i, a, s, k):
 
 
 @njit(**_OPTS)
-def scale_d(c, d, nd, i, a, s, k):
+def scale_d(c, d, nb, i, a, s, k):
     cs = c[s, 0]
     ca = c[a, k]
-    for m in range(nd):
-        d[i, k, m] = d[a, k, m] * cs + ca * d[s, 0, m]
+    for m in range(nb):
+        x0 = d[a, k, m, 0] * cs + ca * d[s, 0, m, 0]
+        x1 = d[a, k, m, 1] * cs + ca * d[s, 0, m, 1]
+        x2 = d[a, k, m, 2] * cs + ca * d[s, 0, m, 2]
+        x3 = d[a, k, m, 3] * cs + ca * d[s, 0, m, 3]
+        d[i, k, m, 0] = x0
+        d[i, k, m, 1] = x1
+        d[i, k, m, 2] = x2
+        d[i, k, m, 3] = x3
 
 
 # --- products and quotients ---------------------------------------------------
@@ -91,14 +128,23 @@ def mul(c, i, a, b, k):
 
 
 @njit(**_OPTS)
-def mul_d(c, d, nd, i, a, b, k):
-    for m in range(nd):
-        d[i, k, m] = 0.0
-    for j in range(k + 1):
-        ca = c[a, k - j]
-        cb = c[b, j]
-        for m in range(nd):
-            d[i, k, m] += d[a, k - j, m] * cb + ca * d[b, j, m]
+def mul_d(c, d, nb, i, a, b, k):
+    for m in range(nb):
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        for j in range(k + 1):
+            ca = c[a, k - j]
+            cb = c[b, j]
+            s0 += d[a, k - j, m, 0] * cb + ca * d[b, j, m, 0]
+            s1 += d[a, k - j, m, 1] * cb + ca * d[b, j, m, 1]
+            s2 += d[a, k - j, m, 2] * cb + ca * d[b, j, m, 2]
+            s3 += d[a, k - j, m, 3] * cb + ca * d[b, j, m, 3]
+        d[i, k, m, 0] = s0
+        d[i, k, m, 1] = s1
+        d[i, k, m, 2] = s2
+        d[i, k, m, 3] = s3
 
 
 @njit(**_OPTS)
@@ -114,13 +160,22 @@ def square(c, i, a, k):
 
 
 @njit(**_OPTS)
-def square_d(c, d, nd, i, a, k):
-    for m in range(nd):
-        d[i, k, m] = 0.0
-    for j in range(k + 1):
-        ca = 2.0 * c[a, j]
-        for m in range(nd):
-            d[i, k, m] += ca * d[a, k - j, m]
+def square_d(c, d, nb, i, a, k):
+    for m in range(nb):
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        for j in range(k + 1):
+            ca = 2.0 * c[a, j]
+            s0 += ca * d[a, k - j, m, 0]
+            s1 += ca * d[a, k - j, m, 1]
+            s2 += ca * d[a, k - j, m, 2]
+            s3 += ca * d[a, k - j, m, 3]
+        d[i, k, m, 0] = s0
+        d[i, k, m, 1] = s1
+        d[i, k, m, 2] = s2
+        d[i, k, m, 3] = s3
 
 
 @njit(**_OPTS)
@@ -133,20 +188,29 @@ def div(c, i, a, b, k):
 
 
 @njit(**_OPTS)
-def div_d(c, d, nd, i, a, b, k):
+def div_d(c, d, nb, i, a, b, k):
     b0 = c[b, 0]
-    for m in range(nd):
-        d[i, k, m] = d[a, k, m]
-    for j in range(k + 1):
-        cw = c[i, k - j]
-        for m in range(nd):
-            d[i, k, m] -= d[b, j, m] * cw
-    for j in range(1, k + 1):
-        cb = c[b, j]
-        for m in range(nd):
-            d[i, k, m] -= cb * d[i, k - j, m]
-    for m in range(nd):
-        d[i, k, m] /= b0
+    for m in range(nb):
+        s0 = d[a, k, m, 0]
+        s1 = d[a, k, m, 1]
+        s2 = d[a, k, m, 2]
+        s3 = d[a, k, m, 3]
+        for j in range(k + 1):
+            cw = c[i, k - j]
+            s0 -= d[b, j, m, 0] * cw
+            s1 -= d[b, j, m, 1] * cw
+            s2 -= d[b, j, m, 2] * cw
+            s3 -= d[b, j, m, 3] * cw
+        for j in range(1, k + 1):
+            cb = c[b, j]
+            s0 -= cb * d[i, k - j, m, 0]
+            s1 -= cb * d[i, k - j, m, 1]
+            s2 -= cb * d[i, k - j, m, 2]
+            s3 -= cb * d[i, k - j, m, 3]
+        d[i, k, m, 0] = s0 / b0
+        d[i, k, m, 1] = s1 / b0
+        d[i, k, m, 2] = s2 / b0
+        d[i, k, m, 3] = s3 / b0
 
 
 @njit(**_OPTS)
@@ -156,11 +220,18 @@ def div_const(c, i, a, b, k):
 
 
 @njit(**_OPTS)
-def div_const_d(c, d, nd, i, a, b, k):
+def div_const_d(c, d, nb, i, a, b, k):
     b0 = c[b, 0]
     w = c[i, k]
-    for m in range(nd):
-        d[i, k, m] = (d[a, k, m] - w * d[b, 0, m]) / b0
+    for m in range(nb):
+        x0 = (d[a, k, m, 0] - w * d[b, 0, m, 0]) / b0
+        x1 = (d[a, k, m, 1] - w * d[b, 0, m, 1]) / b0
+        x2 = (d[a, k, m, 2] - w * d[b, 0, m, 2]) / b0
+        x3 = (d[a, k, m, 3] - w * d[b, 0, m, 3]) / b0
+        d[i, k, m, 0] = x0
+        d[i, k, m, 1] = x1
+        d[i, k, m, 2] = x2
+        d[i, k, m, 3] = x3
 
 
 # --- algebraic functions --------------------------------------------------------
@@ -178,16 +249,23 @@ def sqrt(c, i, a, k):
 
 
 @njit(**_OPTS)
-def sqrt_d(c, d, nd, i, a, k):
+def sqrt_d(c, d, nb, i, a, k):
     w0 = c[i, 0]
-    for m in range(nd):
-        d[i, k, m] = d[a, k, m]
-    for j in range(1, k + 1):
-        cw = 2.0 * c[i, j]
-        for m in range(nd):
-            d[i, k, m] -= cw * d[i, k - j, m]
-    for m in range(nd):
-        d[i, k, m] /= 2.0 * w0
+    for m in range(nb):
+        s0 = d[a, k, m, 0]
+        s1 = d[a, k, m, 1]
+        s2 = d[a, k, m, 2]
+        s3 = d[a, k, m, 3]
+        for j in range(1, k + 1):
+            cw = 2.0 * c[i, j]
+            s0 -= cw * d[i, k - j, m, 0]
+            s1 -= cw * d[i, k - j, m, 1]
+            s2 -= cw * d[i, k - j, m, 2]
+            s3 -= cw * d[i, k - j, m, 3]
+        d[i, k, m, 0] = s0 / (2.0 * w0)
+        d[i, k, m, 1] = s1 / (2.0 * w0)
+        d[i, k, m, 2] = s2 / (2.0 * w0)
+        d[i, k, m, 3] = s3 / (2.0 * w0)
 
 
 @njit(**_OPTS)
@@ -203,23 +281,38 @@ def power(c, i, a, alpha, k):
 
 
 @njit(**_OPTS)
-def power_d(c, d, nd, i, a, alpha, k):
+def power_d(c, d, nb, i, a, alpha, k):
     a0 = c[a, 0]
     if k == 0:
         f = alpha * a0 ** (alpha - 1.0)
-        for m in range(nd):
-            d[i, 0, m] = f * d[a, 0, m]
+        for m in range(nb):
+            x0 = f * d[a, 0, m, 0]
+            x1 = f * d[a, 0, m, 1]
+            x2 = f * d[a, 0, m, 2]
+            x3 = f * d[a, 0, m, 3]
+            d[i, 0, m, 0] = x0
+            d[i, 0, m, 1] = x1
+            d[i, 0, m, 2] = x2
+            d[i, 0, m, 3] = x3
         return
-    for m in range(nd):
-        d[i, k, m] = -k * d[a, 0, m] * c[i, k]
-    for j in range(k):
-        f = alpha * (k - j) - j
-        ca = f * c[a, k - j]
-        cw = f * c[i, j]
-        for m in range(nd):
-            d[i, k, m] += d[a, k - j, m] * cw + ca * d[i, j, m]
-    for m in range(nd):
-        d[i, k, m] /= k * a0
+    wk = c[i, k]
+    for m in range(nb):
+        s0 = -k * d[a, 0, m, 0] * wk
+        s1 = -k * d[a, 0, m, 1] * wk
+        s2 = -k * d[a, 0, m, 2] * wk
+        s3 = -k * d[a, 0, m, 3] * wk
+        for j in range(k):
+            f = alpha * (k - j) - j
+            ca = f * c[a, k - j]
+            cw = f * c[i, j]
+            s0 += d[a, k - j, m, 0] * cw + ca * d[i, j, m, 0]
+            s1 += d[a, k - j, m, 1] * cw + ca * d[i, j, m, 1]
+            s2 += d[a, k - j, m, 2] * cw + ca * d[i, j, m, 2]
+            s3 += d[a, k - j, m, 3] * cw + ca * d[i, j, m, 3]
+        d[i, k, m, 0] = s0 / (k * a0)
+        d[i, k, m, 1] = s1 / (k * a0)
+        d[i, k, m, 2] = s2 / (k * a0)
+        d[i, k, m, 3] = s3 / (k * a0)
 
 
 # --- exponential and logarithm ----------------------------------------------------
@@ -237,21 +330,35 @@ def exp(c, i, a, k):
 
 
 @njit(**_OPTS)
-def exp_d(c, d, nd, i, a, k):
+def exp_d(c, d, nb, i, a, k):
     if k == 0:
         w0 = c[i, 0]
-        for m in range(nd):
-            d[i, 0, m] = w0 * d[a, 0, m]
+        for m in range(nb):
+            x0 = w0 * d[a, 0, m, 0]
+            x1 = w0 * d[a, 0, m, 1]
+            x2 = w0 * d[a, 0, m, 2]
+            x3 = w0 * d[a, 0, m, 3]
+            d[i, 0, m, 0] = x0
+            d[i, 0, m, 1] = x1
+            d[i, 0, m, 2] = x2
+            d[i, 0, m, 3] = x3
         return
-    for m in range(nd):
-        d[i, k, m] = 0.0
-    for j in range(1, k + 1):
-        ca = j * c[a, j]
-        cw = j * c[i, k - j]
-        for m in range(nd):
-            d[i, k, m] += d[a, j, m] * cw + ca * d[i, k - j, m]
-    for m in range(nd):
-        d[i, k, m] /= k
+    for m in range(nb):
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        for j in range(1, k + 1):
+            ca = j * c[a, j]
+            cw = j * c[i, k - j]
+            s0 += d[a, j, m, 0] * cw + ca * d[i, k - j, m, 0]
+            s1 += d[a, j, m, 1] * cw + ca * d[i, k - j, m, 1]
+            s2 += d[a, j, m, 2] * cw + ca * d[i, k - j, m, 2]
+            s3 += d[a, j, m, 3] * cw + ca * d[i, k - j, m, 3]
+        d[i, k, m, 0] = s0 / k
+        d[i, k, m, 1] = s1 / k
+        d[i, k, m, 2] = s2 / k
+        d[i, k, m, 3] = s3 / k
 
 
 @njit(**_OPTS)
@@ -267,22 +374,36 @@ def log(c, i, a, k):
 
 
 @njit(**_OPTS)
-def log_d(c, d, nd, i, a, k):
+def log_d(c, d, nb, i, a, k):
     a0 = c[a, 0]
     if k == 0:
-        for m in range(nd):
-            d[i, 0, m] = d[a, 0, m] / a0
+        for m in range(nb):
+            x0 = d[a, 0, m, 0] / a0
+            x1 = d[a, 0, m, 1] / a0
+            x2 = d[a, 0, m, 2] / a0
+            x3 = d[a, 0, m, 3] / a0
+            d[i, 0, m, 0] = x0
+            d[i, 0, m, 1] = x1
+            d[i, 0, m, 2] = x2
+            d[i, 0, m, 3] = x3
         return
-    for m in range(nd):
-        d[i, k, m] = 0.0
-    for j in range(1, k):
-        cw = j * c[i, j]
-        ca = j * c[a, k - j]
-        for m in range(nd):
-            d[i, k, m] += d[i, j, m] * ca + cw * d[a, k - j, m]
     wk = c[i, k]
-    for m in range(nd):
-        d[i, k, m] = (d[a, k, m] - d[i, k, m] / k - wk * d[a, 0, m]) / a0
+    for m in range(nb):
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        for j in range(1, k):
+            cw = j * c[i, j]
+            ca = j * c[a, k - j]
+            s0 += d[i, j, m, 0] * ca + cw * d[a, k - j, m, 0]
+            s1 += d[i, j, m, 1] * ca + cw * d[a, k - j, m, 1]
+            s2 += d[i, j, m, 2] * ca + cw * d[a, k - j, m, 2]
+            s3 += d[i, j, m, 3] * ca + cw * d[a, k - j, m, 3]
+        d[i, k, m, 0] = (d[a, k, m, 0] - s0 / k - wk * d[a, 0, m, 0]) / a0
+        d[i, k, m, 1] = (d[a, k, m, 1] - s1 / k - wk * d[a, 0, m, 1]) / a0
+        d[i, k, m, 2] = (d[a, k, m, 2] - s2 / k - wk * d[a, 0, m, 2]) / a0
+        d[i, k, m, 3] = (d[a, k, m, 3] - s3 / k - wk * d[a, 0, m, 3]) / a0
 
 
 # --- trigonometric and hyperbolic ----------------------------------------------------
@@ -306,28 +427,53 @@ def sincos(c, s_row, c_row, a, k):
 
 
 @njit(**_OPTS)
-def sincos_d(c, d, nd, s_row, c_row, a, k):
+def sincos_d(c, d, nb, s_row, c_row, a, k):
     if k == 0:
         s0 = c[s_row, 0]
         c0 = c[c_row, 0]
-        for m in range(nd):
-            d[s_row, 0, m] = c0 * d[a, 0, m]
-            d[c_row, 0, m] = -s0 * d[a, 0, m]
+        for m in range(nb):
+            x0 = d[a, 0, m, 0]
+            x1 = d[a, 0, m, 1]
+            x2 = d[a, 0, m, 2]
+            x3 = d[a, 0, m, 3]
+            d[s_row, 0, m, 0] = c0 * x0
+            d[s_row, 0, m, 1] = c0 * x1
+            d[s_row, 0, m, 2] = c0 * x2
+            d[s_row, 0, m, 3] = c0 * x3
+            d[c_row, 0, m, 0] = -s0 * x0
+            d[c_row, 0, m, 1] = -s0 * x1
+            d[c_row, 0, m, 2] = -s0 * x2
+            d[c_row, 0, m, 3] = -s0 * x3
         return
-    for m in range(nd):
-        d[s_row, k, m] = 0.0
-        d[c_row, k, m] = 0.0
-    for j in range(1, k + 1):
-        ja = j * c[a, j]
-        jcc = j * c[c_row, k - j]
-        jcs = j * c[s_row, k - j]
-        for m in range(nd):
-            dja = d[a, j, m]
-            d[s_row, k, m] += dja * jcc + ja * d[c_row, k - j, m]
-            d[c_row, k, m] -= dja * jcs + ja * d[s_row, k - j, m]
-    for m in range(nd):
-        d[s_row, k, m] /= k
-        d[c_row, k, m] /= k
+    for m in range(nb):
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        q0 = 0.0
+        q1 = 0.0
+        q2 = 0.0
+        q3 = 0.0
+        for j in range(1, k + 1):
+            ja = j * c[a, j]
+            jcc = j * c[c_row, k - j]
+            jcs = j * c[s_row, k - j]
+            s0 += d[a, j, m, 0] * jcc + ja * d[c_row, k - j, m, 0]
+            s1 += d[a, j, m, 1] * jcc + ja * d[c_row, k - j, m, 1]
+            s2 += d[a, j, m, 2] * jcc + ja * d[c_row, k - j, m, 2]
+            s3 += d[a, j, m, 3] * jcc + ja * d[c_row, k - j, m, 3]
+            q0 -= d[a, j, m, 0] * jcs + ja * d[s_row, k - j, m, 0]
+            q1 -= d[a, j, m, 1] * jcs + ja * d[s_row, k - j, m, 1]
+            q2 -= d[a, j, m, 2] * jcs + ja * d[s_row, k - j, m, 2]
+            q3 -= d[a, j, m, 3] * jcs + ja * d[s_row, k - j, m, 3]
+        d[s_row, k, m, 0] = s0 / k
+        d[s_row, k, m, 1] = s1 / k
+        d[s_row, k, m, 2] = s2 / k
+        d[s_row, k, m, 3] = s3 / k
+        d[c_row, k, m, 0] = q0 / k
+        d[c_row, k, m, 1] = q1 / k
+        d[c_row, k, m, 2] = q2 / k
+        d[c_row, k, m, 3] = q3 / k
 
 
 @njit(**_OPTS)
@@ -352,28 +498,54 @@ def tan_like(c, i, v, a, sgn, k):
 
 
 @njit(**_OPTS)
-def tan_like_d(c, d, nd, i, v, a, sgn, k):
+def tan_like_d(c, d, nb, i, v, a, sgn, k):
     if k == 0:
         v0 = c[v, 0]
         w0 = c[i, 0]
-        for m in range(nd):
-            d[i, 0, m] = v0 * d[a, 0, m]
-            d[v, 0, m] = sgn * 2.0 * w0 * d[i, 0, m]
+        for m in range(nb):
+            x0 = v0 * d[a, 0, m, 0]
+            x1 = v0 * d[a, 0, m, 1]
+            x2 = v0 * d[a, 0, m, 2]
+            x3 = v0 * d[a, 0, m, 3]
+            d[i, 0, m, 0] = x0
+            d[i, 0, m, 1] = x1
+            d[i, 0, m, 2] = x2
+            d[i, 0, m, 3] = x3
+            d[v, 0, m, 0] = sgn * 2.0 * w0 * x0
+            d[v, 0, m, 1] = sgn * 2.0 * w0 * x1
+            d[v, 0, m, 2] = sgn * 2.0 * w0 * x2
+            d[v, 0, m, 3] = sgn * 2.0 * w0 * x3
         return
-    for m in range(nd):
-        d[i, k, m] = 0.0
-    for j in range(1, k + 1):
-        ja = j * c[a, j]
-        jv = j * c[v, k - j]
-        for m in range(nd):
-            d[i, k, m] += d[a, j, m] * jv + ja * d[v, k - j, m]
-    for m in range(nd):
-        d[i, k, m] /= k
-        d[v, k, m] = 0.0
-    for j in range(k + 1):
-        cw = 2.0 * sgn * c[i, j]
-        for m in range(nd):
-            d[v, k, m] += cw * d[i, k - j, m]
+    for m in range(nb):
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        for j in range(1, k + 1):
+            ja = j * c[a, j]
+            jv = j * c[v, k - j]
+            s0 += d[a, j, m, 0] * jv + ja * d[v, k - j, m, 0]
+            s1 += d[a, j, m, 1] * jv + ja * d[v, k - j, m, 1]
+            s2 += d[a, j, m, 2] * jv + ja * d[v, k - j, m, 2]
+            s3 += d[a, j, m, 3] * jv + ja * d[v, k - j, m, 3]
+        d[i, k, m, 0] = s0 / k
+        d[i, k, m, 1] = s1 / k
+        d[i, k, m, 2] = s2 / k
+        d[i, k, m, 3] = s3 / k
+        q0 = 0.0
+        q1 = 0.0
+        q2 = 0.0
+        q3 = 0.0
+        for j in range(k + 1):
+            cw = 2.0 * sgn * c[i, j]
+            q0 += cw * d[i, k - j, m, 0]
+            q1 += cw * d[i, k - j, m, 1]
+            q2 += cw * d[i, k - j, m, 2]
+            q3 += cw * d[i, k - j, m, 3]
+        d[v, k, m, 0] = q0
+        d[v, k, m, 1] = q1
+        d[v, k, m, 2] = q2
+        d[v, k, m, 3] = q3
 
 
 @njit(**_OPTS)
@@ -393,27 +565,45 @@ def atan(c, i, dd, a, k):
 
 
 @njit(**_OPTS)
-def atan_d(c, d, nd, i, dd, a, k):
-    for m in range(nd):
-        d[dd, k, m] = 0.0
-    for j in range(k + 1):
-        ca = 2.0 * c[a, j]
-        for m in range(nd):
-            d[dd, k, m] += ca * d[a, k - j, m]
+def atan_d(c, d, nb, i, dd, a, k):
     d0 = c[dd, 0]
-    if k == 0:
-        for m in range(nd):
-            d[i, 0, m] = d[a, 0, m] / d0
-        return
-    for m in range(nd):
-        d[i, k, m] = k * d[a, k, m] - k * d[dd, 0, m] * c[i, k]
-    for j in range(1, k):
-        jw = j * c[i, j]
-        jd = j * c[dd, k - j]
-        for m in range(nd):
-            d[i, k, m] -= d[i, j, m] * jd + jw * d[dd, k - j, m]
-    for m in range(nd):
-        d[i, k, m] /= k * d0
+    wk = c[i, k]
+    for m in range(nb):
+        q0 = 0.0
+        q1 = 0.0
+        q2 = 0.0
+        q3 = 0.0
+        for j in range(k + 1):
+            ca = 2.0 * c[a, j]
+            q0 += ca * d[a, k - j, m, 0]
+            q1 += ca * d[a, k - j, m, 1]
+            q2 += ca * d[a, k - j, m, 2]
+            q3 += ca * d[a, k - j, m, 3]
+        d[dd, k, m, 0] = q0
+        d[dd, k, m, 1] = q1
+        d[dd, k, m, 2] = q2
+        d[dd, k, m, 3] = q3
+        if k == 0:
+            d[i, 0, m, 0] = d[a, 0, m, 0] / d0
+            d[i, 0, m, 1] = d[a, 0, m, 1] / d0
+            d[i, 0, m, 2] = d[a, 0, m, 2] / d0
+            d[i, 0, m, 3] = d[a, 0, m, 3] / d0
+            continue
+        s0 = k * d[a, k, m, 0] - k * d[dd, 0, m, 0] * wk
+        s1 = k * d[a, k, m, 1] - k * d[dd, 0, m, 1] * wk
+        s2 = k * d[a, k, m, 2] - k * d[dd, 0, m, 2] * wk
+        s3 = k * d[a, k, m, 3] - k * d[dd, 0, m, 3] * wk
+        for j in range(1, k):
+            jw = j * c[i, j]
+            jd = j * c[dd, k - j]
+            s0 -= d[i, j, m, 0] * jd + jw * d[dd, k - j, m, 0]
+            s1 -= d[i, j, m, 1] * jd + jw * d[dd, k - j, m, 1]
+            s2 -= d[i, j, m, 2] * jd + jw * d[dd, k - j, m, 2]
+            s3 -= d[i, j, m, 3] * jd + jw * d[dd, k - j, m, 3]
+        d[i, k, m, 0] = s0 / (k * d0)
+        d[i, k, m, 1] = s1 / (k * d0)
+        d[i, k, m, 2] = s2 / (k * d0)
+        d[i, k, m, 3] = s3 / (k * d0)
 
 
 @njit(**_OPTS)
@@ -436,39 +626,62 @@ def atan2(c, i, dd, y, x, k):
 
 
 @njit(**_OPTS)
-def atan2_d(c, d, nd, i, dd, y, x, k):
-    for m in range(nd):
-        d[dd, k, m] = 0.0
-    for j in range(k + 1):
-        cx = 2.0 * c[x, j]
-        cy = 2.0 * c[y, j]
-        for m in range(nd):
-            d[dd, k, m] += cx * d[x, k - j, m] + cy * d[y, k - j, m]
+def atan2_d(c, d, nb, i, dd, y, x, k):
     d0 = c[dd, 0]
-    if k == 0:
-        x0 = c[x, 0]
-        y0 = c[y, 0]
-        for m in range(nd):
-            d[i, 0, m] = (x0 * d[y, 0, m] - y0 * d[x, 0, m]) / d0
-        return
-    for m in range(nd):
-        d[i, k, m] = -k * d[dd, 0, m] * c[i, k]
-    for j in range(k):
-        f = j + 1.0
-        xa = f * c[x, k - 1 - j]
-        yb = f * c[y, j + 1]
-        ya = f * c[y, k - 1 - j]
-        xb = f * c[x, j + 1]
-        for m in range(nd):
-            d[i, k, m] += (d[x, k - 1 - j, m] * yb + xa * d[y, j + 1, m]
-                           - d[y, k - 1 - j, m] * xb - ya * d[x, j + 1, m])
-    for j in range(1, k):
-        jw = j * c[i, j]
-        jd = j * c[dd, k - j]
-        for m in range(nd):
-            d[i, k, m] -= d[i, j, m] * jd + jw * d[dd, k - j, m]
-    for m in range(nd):
-        d[i, k, m] /= k * d0
+    wk = c[i, k]
+    for m in range(nb):
+        q0 = 0.0
+        q1 = 0.0
+        q2 = 0.0
+        q3 = 0.0
+        for j in range(k + 1):
+            cx = 2.0 * c[x, j]
+            cy = 2.0 * c[y, j]
+            q0 += cx * d[x, k - j, m, 0] + cy * d[y, k - j, m, 0]
+            q1 += cx * d[x, k - j, m, 1] + cy * d[y, k - j, m, 1]
+            q2 += cx * d[x, k - j, m, 2] + cy * d[y, k - j, m, 2]
+            q3 += cx * d[x, k - j, m, 3] + cy * d[y, k - j, m, 3]
+        d[dd, k, m, 0] = q0
+        d[dd, k, m, 1] = q1
+        d[dd, k, m, 2] = q2
+        d[dd, k, m, 3] = q3
+        if k == 0:
+            x0 = c[x, 0]
+            y0 = c[y, 0]
+            d[i, 0, m, 0] = (x0 * d[y, 0, m, 0] - y0 * d[x, 0, m, 0]) / d0
+            d[i, 0, m, 1] = (x0 * d[y, 0, m, 1] - y0 * d[x, 0, m, 1]) / d0
+            d[i, 0, m, 2] = (x0 * d[y, 0, m, 2] - y0 * d[x, 0, m, 2]) / d0
+            d[i, 0, m, 3] = (x0 * d[y, 0, m, 3] - y0 * d[x, 0, m, 3]) / d0
+            continue
+        s0 = -k * d[dd, 0, m, 0] * wk
+        s1 = -k * d[dd, 0, m, 1] * wk
+        s2 = -k * d[dd, 0, m, 2] * wk
+        s3 = -k * d[dd, 0, m, 3] * wk
+        for j in range(k):
+            f = j + 1.0
+            xa = f * c[x, k - 1 - j]
+            yb = f * c[y, j + 1]
+            ya = f * c[y, k - 1 - j]
+            xb = f * c[x, j + 1]
+            s0 += (d[x, k - 1 - j, m, 0] * yb + xa * d[y, j + 1, m, 0]
+                   - d[y, k - 1 - j, m, 0] * xb - ya * d[x, j + 1, m, 0])
+            s1 += (d[x, k - 1 - j, m, 1] * yb + xa * d[y, j + 1, m, 1]
+                   - d[y, k - 1 - j, m, 1] * xb - ya * d[x, j + 1, m, 1])
+            s2 += (d[x, k - 1 - j, m, 2] * yb + xa * d[y, j + 1, m, 2]
+                   - d[y, k - 1 - j, m, 2] * xb - ya * d[x, j + 1, m, 2])
+            s3 += (d[x, k - 1 - j, m, 3] * yb + xa * d[y, j + 1, m, 3]
+                   - d[y, k - 1 - j, m, 3] * xb - ya * d[x, j + 1, m, 3])
+        for j in range(1, k):
+            jw = j * c[i, j]
+            jd = j * c[dd, k - j]
+            s0 -= d[i, j, m, 0] * jd + jw * d[dd, k - j, m, 0]
+            s1 -= d[i, j, m, 1] * jd + jw * d[dd, k - j, m, 1]
+            s2 -= d[i, j, m, 2] * jd + jw * d[dd, k - j, m, 2]
+            s3 -= d[i, j, m, 3] * jd + jw * d[dd, k - j, m, 3]
+        d[i, k, m, 0] = s0 / (k * d0)
+        d[i, k, m, 1] = s1 / (k * d0)
+        d[i, k, m, 2] = s2 / (k * d0)
+        d[i, k, m, 3] = s3 / (k * d0)
 
 
 # --- piecewise-analytic operations (branch fixed over a step) -------------------------
@@ -481,10 +694,22 @@ def sgnsq(c, i, a, sgn, k):
 
 
 @njit(**_OPTS)
-def sgnsq_d(c, d, nd, i, a, sgn, k):
-    square_d(c, d, nd, i, a, k)
-    for m in range(nd):
-        d[i, k, m] *= sgn
+def sgnsq_d(c, d, nb, i, a, sgn, k):
+    for m in range(nb):
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        s3 = 0.0
+        for j in range(k + 1):
+            ca = 2.0 * c[a, j]
+            s0 += ca * d[a, k - j, m, 0]
+            s1 += ca * d[a, k - j, m, 1]
+            s2 += ca * d[a, k - j, m, 2]
+            s3 += ca * d[a, k - j, m, 3]
+        d[i, k, m, 0] = s0 * sgn
+        d[i, k, m, 1] = s1 * sgn
+        d[i, k, m, 2] = s2 * sgn
+        d[i, k, m, 3] = s3 * sgn
 
 
 @njit(**_OPTS)
@@ -494,10 +719,17 @@ def select(c, i, a, b, sgn, k):
 
 
 @njit(**_OPTS)
-def select_d(c, d, nd, i, a, b, sgn, k):
+def select_d(c, d, nb, i, a, b, sgn, k):
     src = a if sgn > 0 else b
-    for m in range(nd):
-        d[i, k, m] = d[src, k, m]
+    for m in range(nb):
+        x0 = d[src, k, m, 0]
+        x1 = d[src, k, m, 1]
+        x2 = d[src, k, m, 2]
+        x3 = d[src, k, m, 3]
+        d[i, k, m, 0] = x0
+        d[i, k, m, 1] = x1
+        d[i, k, m, 2] = x2
+        d[i, k, m, 3] = x3
 
 
 @njit(**_OPTS)

@@ -11,7 +11,11 @@ rows of running costs. The generator writes two functions:
     at order 0, with its derivatives;
 ``_jet``
     every step: the time-varying nodes order by order, each by its
-    recurrence in :mod:`._recurrences`, and ``X(k+1) = F(k) / (k+1)``.
+    recurrence in :mod:`._recurrences`, and ``X(k+1) = F(k) / (k+1)``;
+``_jet_d``
+    when sensitivities are asked for, after ``_jet`` (the primal spectra do
+    not depend on their derivatives): the derivatives of the time-varying
+    nodes that depend on a state or a parameter, order by order.
 
 The kernel module is the text of :mod:`._driver` followed by these functions
 and the layout constants. It is written under the kernel cache directory
@@ -27,22 +31,50 @@ import hashlib
 import importlib.util
 import math
 import os
+import re
 import sys
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
+from typing import Any
 
 import numba
+import numba.core.config
 
 from .errors import ModelDefinitionError
 from .model import TracedModel
 
-__all__ = ["Kernel", "build_kernel", "kernel_cache_dir"]
+__all__ = ["Kernel", "build_kernel", "kernel_cache_dir", "slp_vectorize"]
 
 _HERE = Path(__file__).resolve().parent
 _CHUNK_NODES = int(os.environ.get("AIRSHIP_DT_CHUNK", "24"))
 _LOADED: dict[str, ModuleType] = {}
+#: a bare integer argument of a generated recurrence call
+_INT_ARG = re.compile(r"(?<=[(, ])(-?\d+)(?=[,)])")
+
+
+@contextmanager
+def slp_vectorize() -> Iterator[None]:
+    """LLVM's SLP vectoriser on while a kernel compiles.
+
+    numba leaves it off by default (``NUMBA_SLP_VECTORIZE``); the derivative
+    recurrences are written as lane blocks of independent scalar chains
+    (:mod:`._recurrences`) that only it packs into SIMD operations. numba reads
+    the setting when it optimises a compiled library, so it applies to the
+    kernel functions compiled inside this context (the first call of an entry
+    point; a kernel loaded from the disk cache was compiled that way). It
+    changes no arithmetic: without fast-math flags the vectoriser may not
+    reassociate."""
+    cfg: Any = numba.core.config
+    old = getattr(cfg, "SLP_VECTORIZE", 0)
+    cfg.SLP_VECTORIZE = 1
+    try:
+        yield
+    finally:
+        cfg.SLP_VECTORIZE = old
 
 
 def kernel_cache_dir() -> Path:
@@ -110,23 +142,34 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     switch_index = {node: j for j, node in enumerate(tm.switch_nodes)}
     sw_cond_rows = [g.args[node][0] for node in tm.switch_nodes]
 
+    # a node's derivatives are identically zero unless it depends on a state or
+    # a parameter (the seeds); those of the others are never computed
+    seeded = [False] * n
+    for i, op in enumerate(g.op):
+        seeded[i] = op in ("state", "param") or any(seeded[j] for j in g.args[i])
+
     init_lines: list[str] = []
     jet_blocks: list[list[str]] = []
+    dual_blocks: list[list[str]] = []
     done_pairs: set[int] = set()
 
     def emit(level0: bool, primal: str, dual: str, pre: str | None = None) -> None:
         kk = "0" if level0 else "k"
-        if level0:
-            out = init_lines
-        else:
-            jet_blocks.append([])
-            out = jet_blocks[-1]
+        # row numbers go in as int64, not as literals: numba would compile a
+        # specialisation of the recurrence for every distinct literal argument
+        primal = _INT_ARG.sub(r"I64(\1)", primal.replace("@K", kk))
+        dual = _INT_ARG.sub(r"I64(\1)", dual.replace("@K", kk))
         ind = "    "
-        if pre is not None:
-            out.append(ind + pre)
-        out.append(ind + primal.replace("@K", kk))
-        out.append(ind + "if nd > 0:")
-        out.append(ind + "    " + dual.replace("@K", kk))
+        if level0:
+            init_lines.append(ind + primal)
+            if seeded[i]:
+                init_lines.append(ind + "if nb > 0:")
+                init_lines.append(ind + "    " + dual)
+            return
+        jet_blocks.append([ind + pre] if pre is not None else [])
+        jet_blocks[-1].append(ind + primal)
+        if seeded[i]:
+            dual_blocks.append([ind + dual])
 
     for i, op in enumerate(g.op):
         lv0 = g.level[i] == 0
@@ -138,65 +181,65 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
             continue
         if op in ("add", "sub"):
             emit(lv0, f"{op}(c, {i}, {a[0]}, {a[1]}, @K)",
-                 f"{op}_d(c, d, nd, {i}, {a[0]}, {a[1]}, @K)")
+                 f"{op}_d(c, d4, nb, {i}, {a[0]}, {a[1]}, @K)")
         elif op == "neg":
-            emit(lv0, f"neg(c, {i}, {a[0]}, @K)", f"neg_d(c, d, nd, {i}, {a[0]}, @K)")
+            emit(lv0, f"neg(c, {i}, {a[0]}, @K)", f"neg_d(c, d4, nb, {i}, {a[0]}, @K)")
         elif op == "mul":
             x, y = a
             if not lv0 and g.level[y] == 0:
                 emit(False, f"scale(c, {i}, {x}, {y}, @K)",
-                     f"scale_d(c, d, nd, {i}, {x}, {y}, @K)")
+                     f"scale_d(c, d4, nb, {i}, {x}, {y}, @K)")
             elif not lv0 and g.level[x] == 0:
                 emit(False, f"scale(c, {i}, {y}, {x}, @K)",
-                     f"scale_d(c, d, nd, {i}, {y}, {x}, @K)")
+                     f"scale_d(c, d4, nb, {i}, {y}, {x}, @K)")
             else:
-                emit(lv0, f"mul(c, {i}, {x}, {y}, @K)", f"mul_d(c, d, nd, {i}, {x}, {y}, @K)")
+                emit(lv0, f"mul(c, {i}, {x}, {y}, @K)", f"mul_d(c, d4, nb, {i}, {x}, {y}, @K)")
         elif op == "div":
             x, y = a
             fn = "div_const" if (lv0 or g.level[y] == 0) else "div"
-            emit(lv0, f"{fn}(c, {i}, {x}, {y}, @K)", f"{fn}_d(c, d, nd, {i}, {x}, {y}, @K)")
+            emit(lv0, f"{fn}(c, {i}, {x}, {y}, @K)", f"{fn}_d(c, d4, nb, {i}, {x}, {y}, @K)")
         elif op in ("square", "sqrt", "exp", "log"):
-            emit(lv0, f"{op}(c, {i}, {a[0]}, @K)", f"{op}_d(c, d, nd, {i}, {a[0]}, @K)")
+            emit(lv0, f"{op}(c, {i}, {a[0]}, @K)", f"{op}_d(c, d4, nb, {i}, {a[0]}, @K)")
         elif op == "pow":
             al = _lit(g.value[i])
             emit(lv0, f"power(c, {i}, {a[0]}, {al}, @K)",
-                 f"power_d(c, d, nd, {i}, {a[0]}, {al}, @K)")
+                 f"power_d(c, d4, nb, {i}, {a[0]}, {al}, @K)")
         elif op in ("sin", "cos"):
             if i in done_pairs:
                 continue
             s_row, c_row = (i, partner[i]) if op == "sin" else (partner[i], i)
             done_pairs.update((s_row, c_row))
             emit(lv0, f"sincos(c, {s_row}, {c_row}, {a[0]}, @K)",
-                 f"sincos_d(c, d, nd, {s_row}, {c_row}, {a[0]}, @K)")
+                 f"sincos_d(c, d4, nb, {s_row}, {c_row}, {a[0]}, @K)")
         elif op in ("tan", "tanh"):
             sg = "1.0" if op == "tan" else "-1.0"
             emit(lv0, f"tan_like(c, {i}, {hidden[i]}, {a[0]}, {sg}, @K)",
-                 f"tan_like_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, {sg}, @K)")
+                 f"tan_like_d(c, d4, nb, {i}, {hidden[i]}, {a[0]}, {sg}, @K)")
         elif op == "atan":
             emit(lv0, f"atan(c, {i}, {hidden[i]}, {a[0]}, @K)",
-                 f"atan_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, @K)")
+                 f"atan_d(c, d4, nb, {i}, {hidden[i]}, {a[0]}, @K)")
         elif op == "atan2":
             emit(lv0, f"atan2(c, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)",
-                 f"atan2_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)")
+                 f"atan2_d(c, d4, nb, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)")
         elif op == "sgnsq":
             if lv0:
                 emit(True, f"sgnsq(c, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)",
-                     f"sgnsq_d(c, d, nd, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)")
+                     f"sgnsq_d(c, d4, nb, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)")
             else:
                 j = switch_index[i]
                 emit(False, f"sgnsq(c, {i}, {a[0]}, sw[{j}], k)",
-                     f"sgnsq_d(c, d, nd, {i}, {a[0]}, sw[{j}], k)",
+                     f"sgnsq_d(c, d4, nb, {i}, {a[0]}, sw[{j}], k)",
                      pre=f"if k == 0: sw[{j}] = choose_sign(c[{a[0]}, 0], sw[{j}], lock[{j}])")
         elif op == "where":
             cnd, x, y = a
             if lv0:
                 sgn = f"1.0 if c[{cnd}, 0] > 0.0 else -1.0"
                 emit(True, f"select(c, {i}, {x}, {y}, {sgn}, 0)",
-                     f"select_d(c, d, nd, {i}, {x}, {y}, {sgn}, 0)")
+                     f"select_d(c, d4, nb, {i}, {x}, {y}, {sgn}, 0)")
             else:
                 j = switch_index[i]
                 emit(False, f"select(c, {i}, {x}, {y}, sw[{j}], k)",
-                     f"select_d(c, d, nd, {i}, {x}, {y}, sw[{j}], k)",
+                     f"select_d(c, d4, nb, {i}, {x}, {y}, sw[{j}], k)",
                      pre=f"if k == 0: sw[{j}] = choose_sign(c[{cnd}, 0], sw[{j}], lock[{j}])")
         else:  # pragma: no cover - every op of expr.OPS is handled above
             raise ModelDefinitionError(f"no recurrence for operation {op!r} (node {i})")
@@ -208,7 +251,7 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         upd.append(f"            c[{s_row}, k + 1] = c[{f_row}, k] * inv")
     dupd: list[str] = []
     for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
-        dupd.append(f"                    d[{s_row}, k + 1, m] = d[{f_row}, k, m] * inv")
+        dupd.append(f"                d[{s_row}, k + 1, m] = d[{f_row}, k, m] * inv")
 
     nev = len(tm.event_nodes)
     needs_last = 1 if (nev or tm.switch_nodes) else 0
@@ -219,8 +262,14 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     for n_chunk, start in enumerate(range(0, len(jet_blocks), _CHUNK_NODES)):
         body_lines = [ln for blk in jet_blocks[start:start + _CHUNK_NODES] for ln in blk]
         chunk_src += ["", "", "@njit(cache=True)",
-                      f"def _jet_part{n_chunk}(c, d, nd, k, sw, lock):", *body_lines]
-        calls.append(f"        _jet_part{n_chunk}(c, d, nd, k, sw, lock)")
+                      f"def _jet_part{n_chunk}(c, k, sw, lock):", *body_lines]
+        calls.append(f"        _jet_part{n_chunk}(c, k, sw, lock)")
+    dcalls: list[str] = []
+    for n_chunk, start in enumerate(range(0, len(dual_blocks), _CHUNK_NODES)):
+        body_lines = [ln for blk in dual_blocks[start:start + _CHUNK_NODES] for ln in blk]
+        chunk_src += ["", "", "@njit(cache=True)",
+                      f"def _jet_d_part{n_chunk}(c, d4, nb, k, sw):", *body_lines]
+        dcalls.append(f"        _jet_d_part{n_chunk}(c, d4, nb, k, sw)")
     i64 = "dtype=np.int64"
     src = [
         "",
@@ -238,23 +287,33 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         "EV_DIR = np.zeros(NEV, dtype=np.int64)",
         "EV_TERM = np.zeros(NEV, dtype=np.int64)",
         f"KMAX_EXTRA = {needs_last}",
+        "I64 = np.int64",
         "",
         "",
         "@njit(cache=True)",
-        "def _init_consts(c, d, nd):",
+        "def _init_consts(c, d4, nb):",
         *(init_lines or ["    pass"]),
         *chunk_src,
         "",
         "",
         "@njit(cache=True)",
-        "def _jet(c, d, nd, order, sw, lock):",
+        "def _jet(c, order, sw, lock):",
         f"    for k in range(order + {needs_last}):",
         *(calls or ["        pass"]),
         "        if k < order:",
         "            inv = 1.0 / (k + 1)",
         *upd,
-        "            if nd > 0:",
-        "                for m in range(nd):",
+        "",
+        "",
+        "@njit(cache=True)",
+        "def _jet_d(c, d, nd, order, sw):",
+        "    d4 = _lanes(d)",
+        "    nb = nd // LANES",
+        f"    for k in range(order + {needs_last}):",
+        *dcalls,
+        "        if k < order:",
+        "            inv = 1.0 / (k + 1)",
+        "            for m in range(nd):",
         *dupd,
         "",
     ]

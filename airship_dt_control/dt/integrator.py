@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from contextlib import nullcontext
 from dataclasses import dataclass, field
 from enum import IntEnum
 from typing import Any
@@ -29,7 +30,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .codegen import Kernel
+from ._recurrences import LANES
+from .codegen import Kernel, slp_vectorize
 from .model import Model
 
 __all__ = [
@@ -44,6 +46,12 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 
+#: directions per block of the compiled derivative recurrences: the seeds are padded
+#: with zero directions to a multiple of it
+_LANES = LANES
+#: non-terminal events recorded per call
+_EVENT_CAP = 4096
+
 
 class Outcome(IntEnum):
     """How a step or a propagation ended."""
@@ -56,6 +64,9 @@ class Outcome(IntEnum):
 
     def __str__(self) -> str:
         return f"Outcome.{self.name}"
+
+
+_OUTCOMES = tuple(Outcome)
 
 
 def taylor_order(tol: float) -> int:
@@ -206,7 +217,20 @@ class TaylorIntegrator:
         self._p = _as_vector(params if model.n_params or params is not None else None,
                              model.n_params, "params", model.param_names)
         k = self._kernel
+        self._up = np.zeros(0)
+        self._pack_params()
+        # work arrays of the compiled calls, allocated once (the kernel relies on
+        # entries it never writes keeping their zeros: see _driver._init_call)
         self._c = np.zeros((k.n_rows, self._order + 1))
+        self._dp0 = np.zeros((max(k.n_params, 1), 1))
+        self._ev_bi = np.zeros(_EVENT_CAP, dtype=np.int64)
+        self._ev_bt = np.zeros(_EVENT_CAP)
+        self._info = np.zeros(5, dtype=np.int64)
+        self._finfo = np.zeros(5)
+        self._g0 = np.zeros(0)
+        self._gout0 = np.zeros((0, k.n_integrated))
+        self._gdout0 = np.zeros((0, k.n_integrated, 1))
+        self._ev_names = tuple(e.name for e in model.events)
         self._sw = np.ones(max(k.n_switches, 1))
         self._lock = np.zeros(max(k.n_switches, 1), dtype=np.int64)
         self._ev_last = np.zeros(max(k.n_events, 1), dtype=np.int64)
@@ -251,6 +275,7 @@ class TaylorIntegrator:
     @inputs.setter
     def inputs(self, value: ArrayLike | dict[str, float]) -> None:
         self._u = _as_vector(value, self.model.n_inputs, "inputs", self.model.input_names)
+        self._pack_params()
 
     @property
     def params(self) -> FloatArray:
@@ -259,6 +284,12 @@ class TaylorIntegrator:
     @params.setter
     def params(self, value: ArrayLike | dict[str, float]) -> None:
         self._p = _as_vector(value, self.model.n_params, "params", self.model.param_names)
+        self._pack_params()
+
+    def _pack_params(self) -> None:
+        """Inputs then parameters, as the kernel takes them."""
+        if hasattr(self, "_u") and hasattr(self, "_p"):
+            self._up = np.ascontiguousarray(np.concatenate([self._u, self._p]))
 
     @property
     def last_step_coefficients(self) -> FloatArray:
@@ -284,12 +315,14 @@ class TaylorIntegrator:
 
     # -- internals ------------------------------------------------------------------------
     def _alloc_dual(self, nd: int) -> None:
+        """Derivative arrays for nd directions (nd a multiple of _LANES, or 0)."""
         if nd == self._nd:
             return
         k = self._kernel
         n = max(nd, 1)
         self._nd = nd
-        self._d = np.zeros((k.n_rows if nd else 1, self._order + 1 if nd else 1, n))
+        self._d = np.zeros((k.n_rows if nd else 1, self._order + 1 if nd else 1,
+                            max(nd, _LANES)))
         self._xd = np.zeros((k.n_integrated, n))
         self._tcd = np.zeros((k.n_integrated, self._order + 1 if nd else 1, n))
         self._ev_dt = np.zeros(n)
@@ -374,47 +407,50 @@ class TaylorIntegrator:
         names: tuple[str, ...] = ()
         if sensitivities is not None:
             nd, xd0, dparams, names = self._seeds(sensitivities)
-            self._alloc_dual(nd)
-            self._xd[:, :] = xd0
+            ndp = -(-nd // _LANES) * _LANES  # padded with zero directions
+            self._alloc_dual(ndp)
+            self._xd[:, :nd] = xd0
+            self._xd[:, nd:] = 0.0
+            if ndp > nd:
+                dparams = np.concatenate([dparams, np.zeros((dparams.shape[0], ndp - nd))], 1)
         else:
-            nd = 0
+            nd = ndp = 0
             self._alloc_dual(0)
-            dparams = np.zeros((max(k.n_params, 1), 1))
-        params = np.concatenate([self._u, self._p]) if k.n_params else np.zeros(0)
-        self._x[k.n_states:] = 0.0  # the cost integrals start at 0 on each call
-        g = np.zeros(0) if grid is None else grid
+            dparams = self._dp0
+        if k.n_quadratures:
+            self._x[k.n_states:] = 0.0  # the cost integrals start at 0 on each call
         n_int = k.n_integrated
-        gout = np.zeros((g.size, n_int))
-        gdout = np.zeros((g.size, n_int, max(nd, 1)))
-        cap = 4096
-        ev_bi = np.zeros(cap, dtype=np.int64)
-        ev_bt = np.zeros(cap)
-        info = np.zeros(5, dtype=np.int64)
-        finfo = np.zeros(5)
-        k.module._propagate(
-            self._c, self._d, nd, self._x, self._xd, self._t, float(t_end), self.tol,
-            self._h_fixed, self._order, max_steps, params, dparams, self._sw, self._lock,
-            self._ev_last, ev_bi, ev_bt, g, gout, gdout, info, finfo, self._tc, self._tcd,
-            self._ev_dt, single_step)
-        outcome = Outcome(int(info[0]))
-        self._t = float(finfo[0])
-        self._t_last, self._h_last = float(finfo[3]), float(finfo[4])
-        n_ev = int(info[3])
-        if n_ev > cap:
+        if grid is None:
+            g, gout, gdout = self._g0, self._gout0, self._gdout0
+        else:
+            g = grid
+            gout = np.zeros((g.size, n_int))
+            gdout = np.zeros((g.size, n_int, max(ndp, 1)))
+        ev_bi, ev_bt, info, finfo = self._ev_bi, self._ev_bt, self._info, self._finfo
+        fn = k.module._propagate
+        with nullcontext() if fn.overloads else slp_vectorize():  # compiles on first use
+            fn(self._c, self._d, ndp, self._x, self._xd, self._t, float(t_end), self.tol,
+               self._h_fixed, self._order, max_steps, self._up, dparams, self._sw, self._lock,
+               self._ev_last, ev_bi, ev_bt, g, gout, gdout, info, finfo, self._tc, self._tcd,
+               self._ev_dt, single_step)
+        i_out, n_steps, i_term, n_ev, _ = info.tolist()
+        self._t, h_min, h_max, self._t_last, self._h_last = finfo.tolist()
+        outcome = _OUTCOMES[i_out]
+        if n_ev > _EVENT_CAP:
             raise RuntimeError(f"{n_ev} non-terminal events in one call exceed the buffer of "
-                               f"{cap}; propagate over shorter spans")
-        ev_names = [e.name for e in self.model.events]
+                               f"{_EVENT_CAP}; propagate over shorter spans")
+        ev_names = self._ev_names
         hits = [EventHit(ev_names[int(ev_bi[i])], int(ev_bi[i]), float(ev_bt[i]))
-                for i in range(n_ev)]
+                for i in range(n_ev)] if n_ev else []
         term: str | None = None
         if outcome is Outcome.TERMINAL_EVENT:
-            idx = int(info[2])
+            idx = i_term
             term = ev_names[idx]
             hits.append(EventHit(term, idx, self._t))
         ns = k.n_states
         res = Propagation(
-            outcome=outcome, time=self._t, state=self._x[:ns].copy(), n_steps=int(info[1]),
-            h_min=float(finfo[1]), h_max=float(finfo[2]), events=tuple(hits),
+            outcome=outcome, time=self._t, state=self._x[:ns].copy(), n_steps=n_steps,
+            h_min=h_min, h_max=h_max, events=tuple(hits),
             terminal_event=term, cost=self._x[ns:].copy(), column_names=names)
         if nd:
             res.jacobian = self._xd[:ns, :nd].copy()
@@ -518,7 +554,8 @@ def propagate_batch(model: Model, states: ArrayLike, t_final: float, *, time: fl
         np.zeros((n, 0))
     out_info = np.zeros((n, 3), dtype=np.int64)
     out_t = np.zeros(n)
-    k.module._propagate_batch(x_all, p_all, float(time), float(t_final), float(tol), 0.0,
-                              taylor_order(tol), max_steps, np.ones(max(k.n_switches, 1)),
-                              out_info, out_t)
+    fn = k.module._propagate_batch
+    with nullcontext() if fn.overloads else slp_vectorize():  # compiles on first use
+        fn(x_all, p_all, float(time), float(t_final), float(tol), 0.0, taylor_order(tol),
+           max_steps, np.ones(max(k.n_switches, 1)), out_info, out_t)
     return x_all[:, : model.n_states].copy(), out_info[:, 0].copy(), out_t
