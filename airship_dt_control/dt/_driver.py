@@ -46,7 +46,7 @@ NEV = 0
 EV_ROWS = np.zeros(0, dtype=np.int64)
 EV_DIR = np.zeros(0, dtype=np.int64)
 EV_TERM = np.zeros(0, dtype=np.int64)
-KMAX_EXTRA = 0      # 1 when events or switches need the last order of every node
+KMAX_EXTRA = 0      # 1 when switches or events need the last order (of the nodes they use)
 
 
 @njit(cache=True)

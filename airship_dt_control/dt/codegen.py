@@ -12,6 +12,8 @@ rows of running costs. The generator writes two functions:
 ``_jet``
     every step: the time-varying nodes order by order, each by its
     recurrence in :mod:`._recurrences`, and ``X(k+1) = F(k) / (k+1)``;
+    the last order p only for the nodes that the polynomials of switching
+    conditions and events need (the states' order p comes from order p-1);
 ``_jet_d``
     when sensitivities are asked for, after ``_jet`` (the primal spectra do
     not depend on their derivatives): the derivatives of the time-varying
@@ -151,9 +153,12 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     init_lines: list[str] = []
     jet_blocks: list[list[str]] = []
     dual_blocks: list[list[str]] = []
+    jet_rows: list[tuple[int, ...]] = []   # the graph nodes each block computes
+    dual_rows: list[tuple[int, ...]] = []
     done_pairs: set[int] = set()
 
-    def emit(level0: bool, primal: str, dual: str, pre: str | None = None) -> None:
+    def emit(level0: bool, primal: str, dual: str, pre: str | None = None,
+             covers: tuple[int, ...] | None = None) -> None:
         kk = "0" if level0 else "k"
         # row numbers go in as int64, not as literals: numba would compile a
         # specialisation of the recurrence for every distinct literal argument
@@ -168,8 +173,10 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
             return
         jet_blocks.append([ind + pre] if pre is not None else [])
         jet_blocks[-1].append(ind + primal)
+        jet_rows.append(covers or (i,))
         if seeded[i]:
             dual_blocks.append([ind + dual])
+            dual_rows.append(covers or (i,))
 
     for i, op in enumerate(g.op):
         lv0 = g.level[i] == 0
@@ -210,7 +217,7 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
             s_row, c_row = (i, partner[i]) if op == "sin" else (partner[i], i)
             done_pairs.update((s_row, c_row))
             emit(lv0, f"sincos(c, {s_row}, {c_row}, {a[0]}, @K)",
-                 f"sincos_d(c, d4, nb, {s_row}, {c_row}, {a[0]}, @K)")
+                 f"sincos_d(c, d4, nb, {s_row}, {c_row}, {a[0]}, @K)", covers=(s_row, c_row))
         elif op in ("tan", "tanh"):
             sg = "1.0" if op == "tan" else "-1.0"
             emit(lv0, f"tan_like(c, {i}, {hidden[i]}, {a[0]}, {sg}, @K)",
@@ -248,28 +255,52 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     rhs_rows = [*tm.rhs_nodes, *tm.cost_nodes]
     upd: list[str] = []
     for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
-        upd.append(f"            c[{s_row}, k + 1] = c[{f_row}, k] * inv")
+        upd.append(f"        c[{s_row}, k + 1] = c[{f_row}, k] * inv")
     dupd: list[str] = []
     for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
-        dupd.append(f"                d[{s_row}, k + 1, m] = d[{f_row}, k, m] * inv")
+        dupd.append(f"            d[{s_row}, k + 1, m] = d[{f_row}, k, m] * inv")
 
     nev = len(tm.event_nodes)
     needs_last = 1 if (nev or tm.switch_nodes) else 0
+
+    def cone(targets: list[int]) -> set[int]:
+        """The time-varying nodes whose last order the last order of targets needs."""
+        need: set[int] = set()
+        stack = list(targets)
+        while stack:
+            r = stack.pop()
+            if r in need or g.level[r] == 0 or g.op[r] in ("state", "time"):
+                continue
+            need.add(r)
+            stack.extend(g.args[r])
+        return need
+
+    # the orders 0..p-1 of every node give the states' orders 1..p; the last order
+    # p of the other nodes is needed only where a polynomial of a switching
+    # condition or an event is evaluated (and, for the derivatives, where a
+    # terminal event's time is differentiated): only that cone is computed
+    top_p = cone([*sw_cond_rows, *tm.event_nodes])
+    top_d = cone(list(tm.event_nodes))
+
     # numba's compile time grows faster than linearly with a function's size:
     # the recurrence is split into chunk functions of a few dozen nodes each
     chunk_src: list[str] = []
-    calls: list[str] = []
-    for n_chunk, start in enumerate(range(0, len(jet_blocks), _CHUNK_NODES)):
-        body_lines = [ln for blk in jet_blocks[start:start + _CHUNK_NODES] for ln in blk]
-        chunk_src += ["", "", "@njit(cache=True)",
-                      f"def _jet_part{n_chunk}(c, k, sw, lock):", *body_lines]
-        calls.append(f"        _jet_part{n_chunk}(c, k, sw, lock)")
-    dcalls: list[str] = []
-    for n_chunk, start in enumerate(range(0, len(dual_blocks), _CHUNK_NODES)):
-        body_lines = [ln for blk in dual_blocks[start:start + _CHUNK_NODES] for ln in blk]
-        chunk_src += ["", "", "@njit(cache=True)",
-                      f"def _jet_d_part{n_chunk}(c, d4, nb, k, sw):", *body_lines]
-        dcalls.append(f"        _jet_d_part{n_chunk}(c, d4, nb, k, sw)")
+
+    def chunks(blocks: list[list[str]], name: str, args: str) -> list[str]:
+        calls = []
+        for n_chunk, start in enumerate(range(0, len(blocks), _CHUNK_NODES)):
+            body_lines = [ln for blk in blocks[start:start + _CHUNK_NODES] for ln in blk]
+            chunk_src.extend(["", "", "@njit(cache=True)",
+                              f"def {name}{n_chunk}({args}):", *body_lines])
+            calls.append(f"{name}{n_chunk}({args})")
+        return calls
+
+    calls = chunks(jet_blocks, "_jet_part", "c, k, sw, lock")
+    tcalls = chunks([b for b, r in zip(jet_blocks, jet_rows, strict=True) if top_p & set(r)],
+                    "_jet_top_part", "c, k, sw, lock")
+    dcalls = chunks(dual_blocks, "_jet_d_part", "c, d4, nb, k, sw")
+    dtcalls = chunks([b for b, r in zip(dual_blocks, dual_rows, strict=True)
+                      if top_d & set(r)], "_jet_d_top_part", "c, d4, nb, k, sw")
     i64 = "dtype=np.int64"
     src = [
         "",
@@ -298,23 +329,25 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         "",
         "@njit(cache=True)",
         "def _jet(c, order, sw, lock):",
-        f"    for k in range(order + {needs_last}):",
-        *(calls or ["        pass"]),
-        "        if k < order:",
-        "            inv = 1.0 / (k + 1)",
+        "    for k in range(order):",
+        *("        " + cl for cl in calls),
+        "        inv = 1.0 / (k + 1)",
         *upd,
+        "    k = order",
+        *("    " + cl for cl in tcalls),
         "",
         "",
         "@njit(cache=True)",
         "def _jet_d(c, d, nd, order, sw):",
         "    d4 = _lanes(d)",
         "    nb = nd // LANES",
-        f"    for k in range(order + {needs_last}):",
-        *dcalls,
-        "        if k < order:",
-        "            inv = 1.0 / (k + 1)",
-        "            for m in range(nd):",
+        "    for k in range(order):",
+        *("        " + cl for cl in dcalls),
+        "        inv = 1.0 / (k + 1)",
+        "        for m in range(nd):",
         *dupd,
+        "    k = order",
+        *("    " + cl for cl in dtcalls),
         "",
     ]
     return "\n".join(src), rows, len(tm.switch_nodes)
