@@ -1,4 +1,5 @@
 """ros2 launch airship_dt_control landing.launch.py [scenario:=...] [controller:=dt|baseline]
+[command_timeout_s:=S]
 
 The default landing on a real Jazzy install: simulator, controller and recorder nodes with the
 package's msg_configs params files (lock-step; the simulator exits at touchdown and the launch
@@ -28,17 +29,21 @@ def generate_launch_description() -> Any:
     scenario = LaunchConfiguration("scenario")
     controller = LaunchConfiguration("controller")
     run_name = LaunchConfiguration("run_name")
+    command_timeout = LaunchConfiguration("command_timeout_s")
     simulator = Node(
         package="airship_dt_control", executable="airship_simulator", name="simulator",
         output="screen",
         parameters=[os.path.join(cfg, "simulator.yaml"),
-                    {"scenario": scenario,
+                    {"scenario": scenario, "command_timeout_s": command_timeout,
                      "wait_for": ["/airship/odom:2", "/airship/actuator_cmd:2"]}])
     return LaunchDescription([
         DeclareLaunchArgument("scenario", default_value="",
                               description="scenario YAML (empty: the default landing)"),
         DeclareLaunchArgument("controller", default_value="dt", description="dt | baseline"),
         DeclareLaunchArgument("run_name", default_value="", description="bag folder name"),
+        DeclareLaunchArgument("command_timeout_s", default_value="2.0",
+                              description="lock-step: hold the last command after this wall "
+                                          "time [s] (tick 0 waits; 0: wait for ever)"),
         Node(package="airship_dt_control", executable="recorder", name="recorder",
              output="screen",
              parameters=[os.path.join(cfg, "recorder.yaml"), {"run_name": run_name}]),
