@@ -1,0 +1,60 @@
+"""Derivative lanes and reused work arrays of the compiled kernel.
+
+The derivative recurrences work on blocks of ``LANES`` directions (padded with
+zero seeds) and the integrator keeps its spectra between calls without
+clearing them. Each direction is an independent chain of the same arithmetic,
+so a Jacobian column must not depend on which other directions ride along,
+and a call must not depend on what an earlier call left in the arrays.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from airship_dt_control import dt
+from airship_dt_control.dt import examples
+
+T_END = 60.0
+PARAMS = ("thrust", "mu", "c_mq", "mass", "i_y")
+
+
+def _integrator() -> dt.TaylorIntegrator:
+    return dt.TaylorIntegrator(examples.longitudinal_vehicle(), examples.VEHICLE_STATE0,
+                               inputs=examples.vehicle_inputs(),
+                               params=examples.VEHICLE_PARAMS, tol=1e-12)
+
+
+def _run(ta: dt.TaylorIntegrator, sens: dt.Sensitivity | None) -> dt.Propagation:
+    ta.state, ta.time = examples.VEHICLE_STATE0, 0.0
+    return ta.propagate_until(T_END, sensitivities=sens)
+
+
+def test_jacobian_columns_do_not_depend_on_the_other_directions() -> None:
+    ta = _integrator()
+    full = _run(ta, dt.Sensitivity(states="all", params=PARAMS))  # 11 directions, 3 blocks
+    assert full.jacobian is not None and full.jacobian.shape == (6, 11)
+    for col, p in enumerate(PARAMS):
+        one = _run(ta, dt.Sensitivity(params=[p]))  # 1 direction padded to a block
+        assert one.jacobian is not None
+        assert np.array_equal(one.jacobian[:, 0], full.jacobian[:, 6 + col])
+        assert np.array_equal(one.state, full.state)
+    for s in range(6):
+        one = _run(ta, dt.Sensitivity(states=[s]))
+        assert one.jacobian is not None
+        assert np.array_equal(one.jacobian[:, 0], full.jacobian[:, s])
+
+
+def test_a_call_does_not_depend_on_what_earlier_calls_left() -> None:
+    sens = dt.Sensitivity(states=["u", "theta"], params=["thrust", "c_mq", "mass"])
+    fresh = _run(_integrator(), sens)
+    ta = _integrator()
+    _run(ta, dt.Sensitivity(states="all", params=PARAMS))
+    _run(ta, None)
+    ta.params = {**examples.VEHICLE_PARAMS, "mass": 12_000.0}
+    _run(ta, dt.Sensitivity(params=["mu"]))
+    ta.params = examples.VEHICLE_PARAMS
+    again = _run(ta, sens)
+    assert np.array_equal(again.state, fresh.state)
+    assert again.jacobian is not None and fresh.jacobian is not None
+    assert np.array_equal(again.jacobian, fresh.jacobian)
+    assert np.array_equal(_run(ta, None).state, fresh.state)
