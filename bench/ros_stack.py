@@ -9,7 +9,7 @@ ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST on a ROS domain of the benchmark's own.
   ROS_BENCH_CONTROLLER or ``--controller`` for another): sim time / wall time from tick 0 to
   touchdown (the simulator's own figure; start-up, warm-up and discovery are outside it). With
   it ``ros_landing_*``: touchdown, within limits, sim and wall time, controller cycle p50/p99,
-  and ``ros_landing_stack_ms_per_tick`` = loop wall time per tick minus the controller's p50
+  and ``ros_landing_stack_ms_per_tick`` = loop wall time per tick minus the controller's mean
   cycle (what the ROS plumbing costs a tick).
 - ``ros_landing_baseline_*``: the same with the baseline controller (when it is present).
 - ``ros_stack_ms_per_tick`` / ``ros_stack_realtime_factor``: the default landing with a
@@ -77,7 +77,7 @@ def landing_figures(controller: str = "dt", scenario: str = "", timeout: float =
     loop = s.get("loop_wall_time_s")
     ticks = s.get("controller_cycles") or 0
     per_tick = loop / ticks * 1e3 if loop and ticks else math.nan
-    p50 = s.get("controller_cycle_ms_p50")
+    mean = s.get("controller_cycle_ms_mean")
     out = {f"{prefix}_realtime_factor": s.get("realtime_factor"),
            f"{prefix}_controller": controller,
            f"{prefix}_touchdown": s.get("touchdown"),
@@ -86,9 +86,10 @@ def landing_figures(controller: str = "dt", scenario: str = "", timeout: float =
            f"{prefix}_loop_wall_time_s": loop,
            f"{prefix}_wall_time_s": s.get("wall_time_s"),
            f"{prefix}_ms_per_tick": per_tick,
-           f"{prefix}_controller_cycle_ms_p50": p50,
+           f"{prefix}_controller_cycle_ms_mean": mean,
+           f"{prefix}_controller_cycle_ms_p50": s.get("controller_cycle_ms_p50"),
            f"{prefix}_controller_cycle_ms_p99": s.get("controller_cycle_ms_p99"),
-           f"{prefix}_stack_ms_per_tick": (per_tick - p50) if p50 is not None else math.nan,
+           f"{prefix}_stack_ms_per_tick": (per_tick - mean) if mean is not None else math.nan,
            f"{prefix}_messages_dropped": s.get("messages_dropped"),
            f"{prefix}_command_timeouts": (s.get("simulator_counts") or {}).get(
                "command_timeouts")}
