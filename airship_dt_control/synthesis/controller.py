@@ -20,10 +20,12 @@ cost plus the Gauss-Newton Hessian of its terminal terms, warm-started from
 the previous cycle's A (the program is written in absolute time, so the
 previous A is the right first guess).
 
-Terminal phase: the horizon never shrinks below ``terminal_floor`` seconds
-(T_eff = max(T, t + floor)), so the end stays well conditioned; because the
-terminal condition asks for a small sink rate v_touchdown at zero gear
-height, the ship keeps descending and touches down within a few seconds of T.
+Terminal phase: ``terminal_floor`` seconds before T the touchdown time is
+frozen and the horizon shrinks with it (a horizon that kept receding would keep
+deferring the descent: the ship would hover just above the ground); in the last
+``terminal_hold`` seconds the problem degenerates, so the program is flown as
+it stands, without re-solving. The terminal condition asks for a small sink
+rate v_touchdown at zero gear height, so the program ends on the ground.
 A failed solve keeps the last good program (its value now, within limits)
 and is flagged in the cycle report.
 """
@@ -59,10 +61,11 @@ class SynthesisConfig:
     max_iterations: int = 4          # per control cycle (warm start)
     first_max_iterations: int = 40   # the first cycle starts cold
     constraint_tol: float = 1e-8     # ||S||_inf at convergence [m, m/s]
-    optimality_tol: float = 1e-6     # ||dL/dA||_inf at convergence
-    terminal_floor: float = 12.0     # s: shortest horizon
+    optimality_tol: float = 1e-3     # ||dL/dA||_inf at convergence [cost units]
+    terminal_floor: float = 12.0     # s: horizon at which the touchdown time is frozen
+    terminal_hold: float = 3.0       # s: last part of the horizon flown without re-solving
     regularisation: float = 1e-8
-    max_step: float = 2.0            # largest Newton step (scaled units)
+    max_step: float = 0.5            # largest change of a command in one step [rad or 1]
     resolve_period: float = 0.0      # s between re-solves; 0: every control cycle
 
 
@@ -125,9 +128,14 @@ class DTLandingController:
         self.force_failure_at: set[int] = set()  # cycle numbers whose solve fails (tests)
         self._cycle = 0
         self._next_solve = -math.inf
+        self._bfgs: FloatArray | None = None
+        self._t_term: float | None = None
         lim = scenario.actuator_limits
+        #: the rear engine swivelled down (thrust up), within its range
+        self._rear_down = min(math.pi / 2.0, lim.rear_swivel_max)
         self._limits = {"mu": (lim.side_swivel_min, lim.side_swivel_max),
                         "lever": (lim.lever_min, lim.lever_max),
+                        "rear_lever": (lim.lever_min, lim.lever_max),
                         "elevator": (-lim.elevator, lim.elevator)}
 
     # -- the parts of one cycle ---------------------------------------------------------
@@ -138,13 +146,33 @@ class DTLandingController:
             self._params_after = params_after
 
     def landing_time(self, t: float) -> float:
-        """The planned touchdown time T_eff = max(T, t + terminal_floor) [s]."""
-        return max(self.t_land, t + self.config.terminal_floor)
+        """The planned touchdown time T_eff [s].
+
+        Before the terminal phase it is the scenario's T. The terminal phase
+        begins ``terminal_floor`` seconds before it (or at once, if T is nearer):
+        its touchdown time is then frozen (a receding horizon that kept moving
+        would keep deferring the descent and hover above the ground). Overrunning
+        it without touchdown (a disturbance) starts a new terminal phase.
+        """
+        floor = self.config.terminal_floor
+        if self._t_term is None:
+            if t < self.t_land - floor:
+                return self.t_land
+            self._t_term = max(self.t_land, t + floor)
+        elif t >= self._t_term:
+            self._t_term = t + floor
+        return self._t_term
+
+    def in_hold(self, t: float) -> bool:
+        """True in the last ``terminal_hold`` seconds before T_eff: the program
+        is applied as it stands, with no re-solve (the problem degenerates as
+        the horizon vanishes)."""
+        return self.landing_time(t) - t < self.config.terminal_hold
 
     def fixed_inputs(self) -> dict[str, float]:
         """The synthesis model's inputs that the program does not set: rear engine
         off, mean wind (earth axes)."""
-        return {"mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0,
+        return {"mu_rear_cmd": self._rear_down,
                 "ug0": self.wind[0], "wg0": self.wind[1]}
 
     def _segments(self, t: float, t_eff: float) -> list[tuple[float, FloatArray]]:
@@ -190,12 +218,18 @@ class DTLandingController:
                     h[i, j] += 2.0 * weight * lay.t_ref * val
 
         block("lever", w.lever, False)
+        block("rear_lever", w.lever, False)
         block("elevator", w.elevator / el_max ** 2, False)
         block("mu", w.swivel_rate / rate_max ** 2, True)
         return h
 
     def _solve(self, t: float, state: FloatArray, a0: FloatArray, max_iter: int
                ) -> tuple[FloatArray, ProblemEvaluation, int, int, float]:
+        """SQP on (12)-(13): Newton steps on the KKT system with the exact J and
+        dI/dA; the Hessian of the Lagrangian is the exact Hessian of the control
+        terms plus the Gauss-Newton Hessian of the terminal terms, corrected by
+        damped BFGS updates (Powell) for the state-dependent running cost. The
+        BFGS correction is kept from cycle to cycle, like A itself."""
         cfg = self.config
         t_eff = self.landing_time(t)
         segs = self._segments(t, t_eff)
@@ -207,12 +241,16 @@ class DTLandingController:
         it = 0
         opt = math.inf
         n = a.size
-        while True:
-            if not ev.ok:
-                break
+        if self._bfgs is None or self._bfgs.shape != (n, n):
+            self._bfgs = np.zeros((n, n))
+        sigma0 = (t_eff - t) / cfg.layout.t_ref
+        scale = np.concatenate([sigma0 ** np.arange(d + 1) for d in cfg.layout.degrees])
+        while ev.ok:
             jac = ev.constraint_jacobian
-            hess = hc + ev.gn_hessian + cfg.regularisation * np.eye(n)
-            kkt = np.zeros((n + 3, n + 3))
+            base = hc + ev.gn_hessian + cfg.regularisation * np.eye(n)
+            hess = base + self._bfgs
+            n_c = ev.constraints.size
+            kkt = np.zeros((n + n_c, n + n_c))
             kkt[:n, :n] = hess
             kkt[:n, n:] = jac.T
             kkt[n:, :n] = jac
@@ -222,17 +260,17 @@ class DTLandingController:
             except np.linalg.LinAlgError:
                 sol = np.linalg.lstsq(kkt, rhs, rcond=None)[0]
             lam = sol[n:]
-            opt = float(np.max(np.abs(ev.cost_gradient + jac.T @ lam)))
+            grad_l = ev.cost_gradient + jac.T @ lam
+            opt = float(np.max(np.abs(grad_l)))
             s_norm = float(np.max(np.abs(ev.constraints)))
-            if s_norm <= cfg.constraint_tol and opt <= cfg.optimality_tol:
-                break
-            if it >= max_iter:
+            if (s_norm <= cfg.constraint_tol and opt <= cfg.optimality_tol) or it >= max_iter:
                 break
             step = sol[:n]
-            big = float(np.max(np.abs(step)))
+            # the largest change of a command over the horizon, coefficient by coefficient
+            big = float(np.max(np.abs(step) * scale))
             if big > cfg.max_step:
                 step *= cfg.max_step / big
-            # backtracking on the constraint violation plus cost (l1 merit)
+            # backtracking on an l1 merit function: cost plus weighted violation
             rho = 10.0 * (1.0 + float(np.max(np.abs(lam))))
             merit0 = ev.cost + rho * float(np.sum(np.abs(ev.constraints)))
             accepted = False
@@ -249,9 +287,31 @@ class DTLandingController:
             it += 1
             if not accepted:
                 break
-            a = a + alpha * step
+            s_vec = alpha * step
+            y_vec = (trial.cost_gradient + trial.constraint_jacobian.T @ lam) - grad_l
+            # only the part of the curvature the model Hessian does not hold
+            self._bfgs_update(s_vec, y_vec - base @ s_vec, hess - base)
+            a = a + s_vec
             ev = trial
         return a, ev, it, n_eval, opt
+
+    def _bfgs_update(self, s: FloatArray, y: FloatArray, b: FloatArray) -> None:
+        """Damped BFGS update (Powell) of the correction matrix b with step s and
+        gradient change y, kept positive semi-definite."""
+        bs = b @ s
+        sbs = float(s @ bs)
+        sy = float(s @ y)
+        if sbs <= 1e-12 * float(s @ s):
+            b = b + 1e-6 * np.eye(s.size)
+            bs = b @ s
+            sbs = float(s @ bs)
+        if sy < 0.2 * sbs:
+            theta = 0.8 * sbs / (sbs - sy)
+            y = theta * y + (1.0 - theta) * bs
+            sy = float(s @ y)
+        if sy <= 0.0 or not np.isfinite(sy):
+            return
+        self._bfgs = b - np.outer(bs, bs) / sbs + np.outer(y, y) / sy
 
     # -- the control law ------------------------------------------------------------------
     def commands(self, t: float, state: Any) -> dict[str, float]:
@@ -298,7 +358,7 @@ class DTLandingController:
 
     def _hold(self) -> dict[str, float]:
         lo = {"mu_side_cmd": self._limits["mu"][0], "lever_side_cmd": 0.0, "elevator": 0.0}
-        return {**lo, "mu_rear_cmd": 0.0, "lever_rear_cmd": 0.0}
+        return {**lo, "mu_rear_cmd": self._rear_down, "lever_rear_cmd": 0.0}
 
     def __call__(self, t: float, state: Any, info: Any = None) -> Any:
         """The controller callable of :func:`airship_sim.simulation.simulate`."""
@@ -306,8 +366,8 @@ class DTLandingController:
 
         if info is not None and getattr(info, "ballast_dropped", False) and not self._dropped:
             self.notify_ballast_drop()
-        due = (self.a is None or self.config.resolve_period <= 0.0
-               or t >= self._next_solve - 1e-9)
+        due = self.a is None or (not self.in_hold(t) and (
+            self.config.resolve_period <= 0.0 or t >= self._next_solve - 1e-9))
         if due:
             out = self.commands(t, state)
             self._next_solve = t + self.config.resolve_period
@@ -324,11 +384,10 @@ class DTLandingController:
         vals = self.config.layout.evaluate(a, t, t_eff)
         out = {}
         for c, key in (("mu", "mu_side_cmd"), ("lever", "lever_side_cmd"),
-                       ("elevator", "elevator")):
+                       ("elevator", "elevator"), ("rear_lever", "lever_rear_cmd")):
             lo, hi = self._limits[c]
             out[key] = min(max(vals[c], lo), hi)
-        out["mu_rear_cmd"] = 0.0
-        out["lever_rear_cmd"] = 0.0
+        out["mu_rear_cmd"] = self._rear_down
         return out
 
     def predicted_path(self, t: float, state: Any) -> FloatArray:

@@ -23,11 +23,12 @@ Terminal conditions (eq. 12), hard:
     dh/dt(T) = -v_touchdown     vertical speed near zero (a small sink so the
                                  closed loop does not hover above the ground)
     x_E(T) = x_target           at the set distance
+    theta(T) = 0                level on the ground (a realistic NT touchdown)
 Cost (eq. 6): I = G + integral of Phi, with
     Phi = w_lever lever^2 + w_el (elevator/el_max)^2 + w_rate (dmu/dt / rate_max)^2 + w_q q^2
 integrated spectrally (eq. 3: a quadrature state), and the terminal part
-    G = 1/2 (w_vg (dx_E/dt)^2 + w_th theta^2 + w_q q^2) at T
-(ground speed and pitch near zero: a realistic NT touchdown).
+    G = 1/2 (w_vg (dx_E/dt)^2 + w_q q^2) at T
+(ground speed and pitch rate near zero).
 """
 
 from __future__ import annotations
@@ -47,18 +48,24 @@ from airship_sim.vehicle import MassProperties, VehicleConfig
 __all__ = ["LandingProblem", "ProblemEvaluation", "ProgramLayout", "SynthesisWeights"]
 
 FloatArray = NDArray[np.float64]
-CHANNELS = ("mu", "lever", "elevator")
+CHANNELS = ("mu", "lever", "elevator", "rear_lever")
+#: terminal conditions S(A) = 0 (eq. 12): gear height, vertical speed, distance, pitch
+N_TERMINAL = 4
 
 
 @dataclass(frozen=True)
 class ProgramLayout:
-    """Polynomial degrees of the three command programs and the time scale.
+    """Polynomial degrees of the command programs and the time scale.
+
+    Channels: side swivel mu [rad], side lever [1], elevator [rad] and the rear
+    engine's lever [1] (its swivel held down: thrust up, for pitch trim in the
+    hover, as the NT lands).
 
     ``t_ref`` [s] normalises the time to go; ``degrees`` per channel
     (mu, lever, elevator).
     """
 
-    degrees: tuple[int, int, int] = (2, 2, 1)
+    degrees: tuple[int, ...] = (2, 2, 1, 1)
     t_ref: float = 60.0
 
     @property
@@ -96,16 +103,36 @@ class ProgramLayout:
 
 @dataclass(frozen=True)
 class SynthesisWeights:
-    """Weights of the cost (eq. 6) and the touchdown sink target."""
+    """Weights of the cost (eq. 6) and the touchdown sink target.
 
-    lever: float = 1e-3
-    elevator: float = 1e-3
-    swivel_rate: float = 1e-2
-    pitch_rate: float = 10.0
+    Running cost Phi (per second): ``lever`` (side and rear lever)^2, ``elevator`` (de/de_max)^2,
+    ``swivel_rate`` (dmu/dt / rate_max)^2, ``pitch_rate`` q^2 [s^2/rad^2],
+    ``sink`` (dh/dt)^2 [s^2/m^2] (its minimum over a fixed descent is a steady
+    descent), ``acceleration`` (du/dt^2 + dw/dt^2) [s^4/m^2] (smooth
+    deceleration), ``limits`` the squared excess of a command over its limit
+    (keeps the program inside the actuator limits, where S(A) is smooth).
+    Terminal part G: ``terminal_*`` times the squared ground speed and pitch
+    rate at T. The weights are runtime inputs of the synthesis model:
+    retuning them needs no recompilation.
+    """
+
+    lever: float = 1e-2
+    elevator: float = 1e-2
+    swivel_rate: float = 1e-1
+    pitch_rate: float = 100.0
+    sink: float = 1.0
+    acceleration: float = 100.0
+    limits: float = 100.0
     terminal_ground_speed: float = 50.0
-    terminal_pitch: float = 200.0
     terminal_pitch_rate: float = 2000.0
     touchdown_sink_rate: float = 0.05  # m/s, the v_touchdown of S(A) = 0
+
+    def running_inputs(self) -> dict[str, float]:
+        """The running-cost weights as the synthesis model's inputs."""
+        return {"w_lever": self.lever, "w_elevator": self.elevator,
+                "w_swivel_rate": self.swivel_rate, "w_pitch_rate": self.pitch_rate,
+                "w_sink": self.sink, "w_acceleration": self.acceleration,
+                "w_limits": self.limits}
 
 
 @dataclass
@@ -114,8 +141,8 @@ class ProblemEvaluation:
 
     a: FloatArray
     ok: bool
-    constraints: FloatArray          # S, (3,)
-    constraint_jacobian: FloatArray  # dS/dA, (3, n)
+    constraints: FloatArray          # S, (N_TERMINAL,)
+    constraint_jacobian: FloatArray  # dS/dA, (N_TERMINAL, n)
     cost: float                      # I
     cost_gradient: FloatArray        # dI/dA
     gn_hessian: FloatArray           # Gauss-Newton part of d2I/dA2 (terminal terms)
@@ -128,21 +155,26 @@ class ProblemEvaluation:
 _MODEL_CACHE: dict[tuple[Any, ...], tuple[dt.Model, tuple[str, ...]]] = {}
 
 
-def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout,
-                    weights: SynthesisWeights) -> tuple[dt.Model, tuple[str, ...]]:
+
+_WEIGHT_INPUTS = tuple(SynthesisWeights().running_inputs())
+
+
+def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
+                    ) -> tuple[dt.Model, tuple[str, ...]]:
     """The airship model driven by the program controls, with the running cost.
 
     Inputs: the landing time T, the program coefficients A, the rear engine
-    commands and the mean wind (earth axes). Parameters: the airship's.
-    Built once per (vehicle structure, layout, weights) and cached.
+    commands, the mean wind (earth axes) and the running-cost weights.
+    Parameters: the airship's. Built once per (vehicle structure, layout).
     """
     base = dyn.build_airship_model(vehicle, touchdown_event=False)
-    key = (base.param_names, layout, weights)
+    key = (base.param_names, layout)
     if key in _MODEL_CACHE:
         return _MODEL_CACHE[key]
     slices = layout.slices()
     names = layout.names
-    inputs = ("t_land", *names, "mu_rear_cmd", "lever_rear_cmd", "ug0", "wg0")
+    inputs = ("t_land", *names, "mu_rear_cmd", "ug0", "wg0",
+              *_WEIGHT_INPUTS)
     base_inputs = base.input_names
 
     def program(u: dt.Vars, c: str, sigma: Any) -> Any:
@@ -166,7 +198,8 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout,
         return {"mu_side_cmd": program(u, "mu", sigma),
                 "lever_side_cmd": program(u, "lever", sigma),
                 "elevator": program(u, "elevator", sigma),
-                "mu_rear_cmd": u.mu_rear_cmd, "lever_rear_cmd": u.lever_rear_cmd,
+                "mu_rear_cmd": u.mu_rear_cmd,
+                "lever_rear_cmd": program(u, "rear_lever", sigma),
                 "ug0": u.ug0, "ug1": 0.0, "wg0": u.wg0, "wg1": 0.0, "t_ref": 0.0,
                 "sigma": sigma}
 
@@ -176,13 +209,25 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout,
         ub = dt.Vars(base_inputs, [cmd.get(n, 0.0) for n in base_inputs])
         return base.rhs(t, x, ub, p)
 
+    def excess_squared(value: Any) -> Any:
+        return dt.where(value, value * value, 0.0)
+
     def cost(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
         cmd = commands(t, u)
+        # the same rhs nodes as the dynamics (merged in the graph): accelerations
+        f = rhs(t, x, u, p)
+        du, dw, hdot = f[0], f[1], -f[4]
+        mu, lever, rear = cmd["mu_side_cmd"], cmd["lever_side_cmd"], cmd["lever_rear_cmd"]
         el = cmd["elevator"] / p.elevator_limit
         rate = program_rate(u, "mu", cmd["sigma"]) / p.swivel_rate_limit
-        return [weights.lever * cmd["lever_side_cmd"] * cmd["lever_side_cmd"]
-                + weights.elevator * el * el + weights.swivel_rate * rate * rate
-                + weights.pitch_rate * x.q * x.q]
+        over = (excess_squared(mu - p.side_mu_max) + excess_squared(p.side_mu_min - mu)
+                + excess_squared(lever - p.thrust_max) + excess_squared(p.thrust_min - lever)
+                + excess_squared(rear - p.thrust_max) + excess_squared(p.thrust_min - rear)
+                + excess_squared(el - 1.0) + excess_squared(-1.0 - el))
+        return [u.w_lever * (lever * lever + rear * rear) + u.w_elevator * el * el
+                + u.w_swivel_rate * rate * rate + u.w_pitch_rate * x.q * x.q
+                + u.w_sink * hdot * hdot + u.w_acceleration * (du * du + dw * dw)
+                + u.w_limits * over]
 
     model = dt.Model(rhs, base.state_names, inputs, base.param_names, cost=cost,
                      name="airship_landing_synthesis")
@@ -212,7 +257,10 @@ class LandingProblem:
         self.weights = weights
         self.x_target = float(x_target)
         self.tol = tol
-        self.model, self.coeff_names = synthesis_model(vehicle, layout, weights)
+        #: a planning propagation that needs more steps than this has met a
+        #: program the ship cannot fly sensibly (e.g. reversed flow): it fails fast
+        self.max_steps = 5000
+        self.model, self.coeff_names = synthesis_model(vehicle, layout)
         self._ta: dt.TaylorIntegrator | None = None
         self._i_coeff = [self.model.input_names.index(n) for n in self.coeff_names]
         n_gear = len(vehicle.landing_gear.points)
@@ -265,7 +313,7 @@ class LandingProblem:
         inputs = np.zeros(m.n_inputs)
         inputs[m.input_names.index("t_land")] = t_land
         inputs[self._i_coeff] = a
-        for k, v in fixed_inputs.items():
+        for k, v in {**self.weights.running_inputs(), **fixed_inputs}.items():
             inputs[m.input_names.index(k)] = v
         n_u, n_p = m.n_inputs, m.n_params
         state_seed = np.zeros((m.n_states, n_a))
@@ -291,17 +339,18 @@ class LandingProblem:
             sens = dt.Sensitivity(state_seed=state_seed, param_seed=param_seed)
             if with_path:
                 grid = np.linspace(t_start, t_end, max(3, int((t_end - t_start) / 2.0)))
-                res = ta.propagate_grid(grid, sensitivities=sens)
+                res = ta.propagate_grid(grid, sensitivities=sens, max_steps=self.max_steps)
                 assert res.grid_states is not None and path is not None
                 ix, iz = m.state_names.index("x_e"), m.state_names.index("z_e")
                 path.extend((t, g[ix], -g[iz]) for t, g in zip(grid, res.grid_states,
                                                                 strict=True))
             else:
-                res = ta.propagate_until(t_end, sensitivities=sens)
+                res = ta.propagate_until(t_end, sensitivities=sens, max_steps=self.max_steps)
             n_steps += res.n_steps
             if res.outcome is not dt.Outcome.TIME_LIMIT or res.jacobian is None:
-                return ProblemEvaluation(a=a, ok=False, constraints=np.full(3, np.nan),
-                                         constraint_jacobian=np.zeros((3, n_a)),
+                return ProblemEvaluation(a=a, ok=False,
+                                         constraints=np.full(N_TERMINAL, np.nan),
+                                         constraint_jacobian=np.zeros((N_TERMINAL, n_a)),
                                          cost=math.inf, cost_gradient=np.zeros(n_a),
                                          gn_hessian=np.zeros((n_a, n_a)), final_state=x,
                                          n_steps=n_steps,
@@ -316,21 +365,20 @@ class LandingProblem:
         h, g_h = self._gear_height(x, p_last)
         hdot, g_hdot, vg, g_vg = self._kinematics(x)
         ix, ith, iq = (m.state_names.index(n) for n in ("x_e", "theta", "q"))
-        s_vec = np.array([h, hdot + self.weights.touchdown_sink_rate, x[ix] - self.x_target])
+        s_vec = np.array([h, hdot + self.weights.touchdown_sink_rate, x[ix] - self.x_target,
+                          x[ith]])
         g_x = np.zeros(x.size)
         g_x[ix] = 1.0
-        js = np.vstack([g_h @ jx, g_hdot @ jx, g_x @ jx])
+        g_th = np.zeros(x.size)
+        g_th[ith] = 1.0
+        js = np.vstack([g_h @ jx, g_hdot @ jx, g_x @ jx, g_th @ jx])
         # terminal soft part G (Gauss-Newton)
         w = self.weights
         r = np.array([math.sqrt(w.terminal_ground_speed) * vg,
-                      math.sqrt(w.terminal_pitch) * x[ith],
                       math.sqrt(w.terminal_pitch_rate) * x[iq]])
-        e_th = np.zeros(x.size)
-        e_th[ith] = 1.0
         e_q = np.zeros(x.size)
         e_q[iq] = 1.0
         jr = np.vstack([math.sqrt(w.terminal_ground_speed) * (g_vg @ jx),
-                        math.sqrt(w.terminal_pitch) * (e_th @ jx),
                         math.sqrt(w.terminal_pitch_rate) * (e_q @ jx)])
         cost_total = cost + 0.5 * float(r @ r)
         grad_total = cost_grad + jr.T @ r
