@@ -66,7 +66,10 @@ class SynthesisConfig:
     terminal_hold: float = 3.0       # s: last part of the horizon flown without re-solving
     regularisation: float = 1e-8
     max_step: float = 0.5            # largest change of a command in one step [rad or 1]
-    resolve_period: float = 0.0      # s between re-solves; 0: every control cycle
+    resolve_period: float = 1.0      # s between re-solves (0: every control cycle);
+    # between re-solves the current program is applied (the measured trade-off:
+    # every 0.1 s with one iteration lands outside the limits, every 1 s with up
+    # to four lands within them)
 
 
 @dataclass
@@ -85,6 +88,7 @@ class CycleReport:
     evaluations: int
     path: FloatArray = field(default_factory=lambda: np.zeros((0, 3)))
     message: str = ""
+    program: FloatArray = field(default_factory=lambda: np.zeros(0))  # A applied
 
 
 class DTLandingController:
@@ -350,7 +354,8 @@ class DTLandingController:
         report = CycleReport(time=t, mode=mode, iterations=iters, solve_ms=solve_ms,
                              constraint_norm=s_norm, optimality_norm=opt,
                              time_to_go=t_eff - t, landing_time=t_eff, cost=cost,
-                             evaluations=n_eval, message=message)
+                             evaluations=n_eval, message=message,
+                             program=np.array(a, dtype=float))
         self.last_report = report
         self.reports.append(report)
         self.a = a if self.a is None or mode != "HOLD" else self.a
