@@ -57,7 +57,13 @@ def test_every_cycle_reports_its_solve(landing):
     ctl, _ = landing
     reps = ctl.reports
     assert reps and all(r.solve_ms > 0.0 for r in reps)
-    assert {r.mode for r in reps} <= {"SOLVED", "NOT_CONVERGED", "HOLD"}
+    assert {r.mode for r in reps} <= {"SOLVED", "TRACKING", "NOT_CONVERGED", "HOLD"}
+    # the cold first cycle iterates onto S(A) = 0 (its optimality is reported, not
+    # asserted); then one real-time iteration a cycle, each tracking S(A) = 0 closely
+    assert reps[0].constraint_norm <= 1e-8, reps[0]
+    tracking = [r for r in reps[1:] if r.mode == "TRACKING"]
+    assert len(tracking) >= 0.95 * (len(reps) - 1)
+    assert all(r.evaluations == 1 for r in reps[1:] if r.mode != "HOLD")
     assert all(r.time_to_go >= 0.0 for r in reps)
 
 
@@ -71,7 +77,8 @@ def _late_cycle(landing, after=150.0):
 
 def test_the_solve_converges_to_the_terminal_conditions(landing, scenario):
     ctl, rep, state = _late_cycle(landing)
-    fresh = DTLandingController(scenario, SynthesisConfig(max_iterations=40))
+    fresh = DTLandingController(scenario, SynthesisConfig(max_iterations=40,
+                                                          real_time_iteration=False))
     fresh.a = rep.program.copy()
     fresh._t_term = ctl._t_term
     fresh.commands(rep.time, state)
@@ -107,20 +114,20 @@ def test_jacobian_of_terminal_conditions_matches_central_differences(landing, sc
         am[j] -= step
         ep, em = _evaluate(ctl, ap, t, state), _evaluate(ctl, am, t, state)
         if not (ep.ok and em.ok):
-            continue  # see test_perturbing_a_program_on_its_clamp_makes_the_engine_chatter
+            continue
         checked += 1
         fd = (ep.constraints - em.constraints) / (2 * step)
         fd_cost = (ep.cost - em.cost) / (2 * step)
         scale = np.maximum(np.abs(fd), 1e-3 * np.max(np.abs(jac), axis=1))
         assert np.all(np.abs(jac[:, j] - fd) <= 1e-6 * scale + 1e-9), (j, jac[:, j], fd)
         assert grad[j] == pytest.approx(fd_cost, rel=1e-5, abs=1e-8)
-    assert checked >= a.size - 2, checked  # the others: the clamp defect below
+    assert checked == a.size, checked
 
 
-@pytest.mark.xfail(strict=True, reason="known engine defect: a where() switch whose "
-                   "condition stays near zero (the elevator program on its +20 deg clamp) "
-                   "chatters into STEP_LIMIT; to be fixed in the engine")
-def test_perturbing_a_program_on_its_clamp_makes_the_engine_chatter(landing, scenario):
+def test_perturbing_a_program_near_its_clamp_keeps_the_planning_propagation_alive(
+        landing, scenario):
+    # a clamp's switch whose zero lies within the time resolution of t once stalled
+    # the engine (steps shorter than ulp(t), into STEP_LIMIT)
     ctl, a, t, state = _jacobian_setup(landing, scenario)
     for j in range(a.size):
         ap = a.copy()
@@ -138,6 +145,6 @@ def test_a_forced_solver_failure_is_survived_and_reported(landing, scenario):
     assert ctl.last_report.mode == "FORCED_FAILURE"
     assert cmd == ctl.program_commands(rep.time)  # the last good program, within limits
     cmd2 = ctl.commands(rep.time + 0.1, state)
-    assert ctl.last_report.mode in ("SOLVED", "NOT_CONVERGED")
+    assert ctl.last_report.mode in ("SOLVED", "TRACKING", "NOT_CONVERGED")
     assert all(np.isfinite(v) for v in cmd2.values())
 

@@ -290,15 +290,21 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
         # a switch whose branch was set at the last step's end by a zero that
         # proves to be a touch (the condition goes straight back): undo it
         # and a switch whose condition starts exactly at zero takes the branch
-        # the condition moves into
+        # the condition moves into; so does a switch whose condition's zero lies
+        # within the time resolution of t (a step to it could not advance t:
+        # taking it would stall the integration, one such step after another)
         retry = False
+        t_res = 16.0 * 2.220446049250313e-16 * max(abs(t), h, 1.0)
         for j in range(NSW):
-            if lock[j] or c[SW_ROWS[j], 0] == 0.0:
-                v1 = _poly(c, SW_ROWS[j], order, h / N_SAMPLES * 1e-3)
-                if v1 * sw[j] < 0.0:
-                    sw[j] = -sw[j]
-                    lock[j] = 1
-                    retry = True
+            r = SW_ROWS[j]
+            if lock[j] or c[r, 0] == 0.0:
+                v1 = _poly(c, r, order, h / N_SAMPLES * 1e-3)
+            else:
+                v1 = c[r, 0] + c[r, 1] * t_res
+            if v1 * sw[j] < 0.0:
+                sw[j] = -sw[j]
+                lock[j] = 1
+                retry = True
         if not retry:
             break
     # the derivatives of the spectra, with the branches now fixed (h is frozen)
@@ -417,8 +423,13 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
     for j in range(NSW):
         lock[j] = 0
     if sw_hit >= 0:
-        sw[sw_hit] = -sw[sw_hit]
-        lock[sw_hit] = 1
+        # every switch on the same condition changes branch at the same zero
+        r_hit = SW_ROWS[sw_hit]
+        s_new = -sw[sw_hit]
+        for j in range(NSW):
+            if SW_ROWS[j] == r_hit:
+                sw[j] = s_new
+                lock[j] = 1
     if ev_hit >= 0:
         ev_last[ev_hit] = 1
         return 4, h_new, ev_hit, n_ev

@@ -15,10 +15,23 @@ that S leaves free is the same point): Newton steps on the KKT system
     [J  0  ] [lambda] = [-S    ]
 
 with the exact Jacobian J = dS/dA and gradient dI/dA from the engine's
-forward-mode sensitivities, H the exact Hessian of the control terms of the
-cost plus the Gauss-Newton Hessian of its terminal terms, warm-started from
-the previous cycle's A (the program is written in absolute time, so the
-previous A is the right first guess).
+forward-mode sensitivities.
+
+The first (cold) cycle solves in three phases: least-norm Newton steps onto
+S(A) = 0 (dI/dA left out), SQP iterations with H the Hessian of the Lagrangian
+from differences of its exact gradient, an l1 merit line search and
+second-order corrections (S is curved enough that a good step's second-order
+violation would otherwise be rejected: the Maratos effect), and Newton steps
+back onto S(A) = 0 to the tolerance.
+
+Every later cycle is one real-time iteration: one evaluation at the previous
+program from the current state and one KKT step, H the model Hessian (exact
+Hessian of the control terms of the cost plus Gauss-Newton of its terminal
+terms). The program is written in absolute time, so the previous A is the
+right first guess, and the step is the least change of it that restores
+S(A) = 0 after the disturbance of the last cycle (one evaluation a cycle: the
+cost of the feedback law is that of one propagation with sensitivities).
+``real_time_iteration=False`` iterates every cycle to convergence instead.
 
 Terminal phase: ``terminal_floor`` seconds before T the touchdown time is
 frozen and the horizon shrinks with it (a horizon that kept receding would keep
@@ -51,6 +64,13 @@ __all__ = ["CycleReport", "DTLandingController", "SynthesisConfig"]
 FloatArray = NDArray[np.float64]
 
 
+def _least_norm_correction(metric: FloatArray, ev: ProblemEvaluation) -> FloatArray:
+    """The step d of least d^T M d with S + J d = 0 at the evaluation ``ev``."""
+    jac = ev.constraint_jacobian
+    m_inv_jt = np.linalg.solve(metric, jac.T)
+    return -m_inv_jt @ np.linalg.solve(jac @ m_inv_jt, ev.constraints)
+
+
 @dataclass(frozen=True)
 class SynthesisConfig:
     """Settings of the DT synthesis (msg_configs/synthesis.yaml)."""
@@ -66,10 +86,25 @@ class SynthesisConfig:
     terminal_hold: float = 3.0       # s: last part of the horizon flown without re-solving
     regularisation: float = 1e-8
     max_step: float = 0.5            # largest change of a command in one step [rad or 1]
-    resolve_period: float = 1.0      # s between re-solves (0: every control cycle);
-    # between re-solves the current program is applied (the measured trade-off:
-    # every 0.1 s with one iteration lands outside the limits, every 1 s with up
-    # to four lands within them)
+    line_search_trials: int = 6      # step halvings before an SQP iteration gives up
+    second_order_corrections: int = 2  # per trial step of an SQP line search
+    hessian_step: float = 1e-5       # of a command, for the difference Hessian of a cold start
+    hard_ground_speed: bool = True   # ground speed 0 at T in S(A) = 0 (else a term of G)
+    #: after the first cycle, one SQP step a cycle from the current state (a
+    #: real-time iteration: the next cycle's evaluation checks it) instead of
+    #: iterating each cycle to convergence with a line search
+    real_time_iteration: bool = True
+    step_fraction: float = 1.0       # of the SQP step taken in a real-time iteration
+    #: weight of dI/dA in a real-time iteration's step. 0 (measured best): the
+    #: step is the least change of the program (in the metric of the model
+    #: Hessian) that restores S(A) = 0 from the current state, so the program
+    #: stays the neighbour of the optimum of the cold start; 0.02 and more
+    #: excite large excursions of S (the model Hessian holds only the control
+    #: and terminal terms of I, so the optimality part of the step is too long)
+    rti_gradient_weight: float = 0.0
+    tracking_tol: float = 1e-2       # ||S||_inf of a real-time iteration reported TRACKING
+    resolve_period: float = 0.0      # s between re-solves (0: every control cycle);
+    # between re-solves the current program is applied
 
 
 @dataclass
@@ -77,7 +112,7 @@ class CycleReport:
     """What one control cycle did."""
 
     time: float
-    mode: str                     # SOLVED, NOT_CONVERGED, HOLD (failure), FORCED_FAILURE
+    mode: str  # SOLVED, TRACKING (a real-time iteration), NOT_CONVERGED, HOLD, FORCED_FAILURE
     iterations: int
     solve_ms: float
     constraint_norm: float
@@ -227,14 +262,26 @@ class DTLandingController:
         block("mu", w.swivel_rate / rate_max ** 2, True)
         return h
 
-    def _solve(self, t: float, state: FloatArray, a0: FloatArray, max_iter: int
+    def _solve(self, t: float, state: FloatArray, a0: FloatArray, max_iter: int,
+               scheme: str = "sqp", exact_hessian: bool = False
                ) -> tuple[FloatArray, ProblemEvaluation, int, int, float]:
         """SQP on (12)-(13): Newton steps on the KKT system with the exact J and
         dI/dA; the Hessian of the Lagrangian is the exact Hessian of the control
         terms plus the Gauss-Newton Hessian of the terminal terms, corrected by
         damped BFGS updates (Powell) for the state-dependent running cost. The
-        BFGS correction is kept from cycle to cycle, like A itself."""
+        BFGS correction is kept from cycle to cycle, like A itself.
+
+        ``scheme``: ``"sqp"``, iterations with a line search on an l1 merit
+        function; ``"feasibility"``, the same with dI/dA left out (Newton steps of
+        least norm onto S(A) = 0, the first phase of a cold start); ``"rti"``,
+        one step without a line search (a real-time iteration). With
+        ``exact_hessian`` each iteration takes the Hessian of the Lagrangian from
+        differences of its exact gradient (n more evaluations), made positive
+        definite (it is not kept: the real-time iterations' metric is the model
+        Hessian, which follows the shrinking horizon)."""
         cfg = self.config
+        rti = scheme == "rti"
+        feasibility = scheme == "feasibility"
         t_eff = self.landing_time(t)
         segs = self._segments(t, t_eff)
         fixed = self.fixed_inputs()
@@ -252,13 +299,18 @@ class DTLandingController:
         while ev.ok:
             jac = ev.constraint_jacobian
             base = hc + ev.gn_hessian + cfg.regularisation * np.eye(n)
-            hess = base + self._bfgs
+            if exact_hessian:
+                hess = self._lagrangian_hessian(ev, scale, t, state, t_eff, segs, fixed)
+                n_eval += n
+            else:
+                hess = base + self._bfgs
             n_c = ev.constraints.size
             kkt = np.zeros((n + n_c, n + n_c))
             kkt[:n, :n] = hess
             kkt[:n, n:] = jac.T
             kkt[n:, :n] = jac
-            rhs = -np.concatenate([ev.cost_gradient, ev.constraints])
+            g_w = cfg.rti_gradient_weight if rti else (0.0 if feasibility else 1.0)
+            rhs = -np.concatenate([g_w * ev.cost_gradient, ev.constraints])
             try:
                 sol = np.linalg.solve(kkt, rhs)
             except np.linalg.LinAlgError:
@@ -267,37 +319,85 @@ class DTLandingController:
             grad_l = ev.cost_gradient + jac.T @ lam
             opt = float(np.max(np.abs(grad_l)))
             s_norm = float(np.max(np.abs(ev.constraints)))
-            if (s_norm <= cfg.constraint_tol and opt <= cfg.optimality_tol) or it >= max_iter:
+            done = s_norm <= cfg.constraint_tol and (feasibility or opt <= cfg.optimality_tol)
+            if done or it >= max_iter:
                 break
             step = sol[:n]
             # the largest change of a command over the horizon, coefficient by coefficient
             big = float(np.max(np.abs(step) * scale))
             if big > cfg.max_step:
                 step *= cfg.max_step / big
+            if rti:
+                # real-time iteration: one step per cycle, checked by the next
+                # cycle's evaluation (from the state the step has led to)
+                a = a + cfg.step_fraction * step
+                it += 1
+                break
             # backtracking on an l1 merit function: cost plus weighted violation
             rho = 10.0 * (1.0 + float(np.max(np.abs(lam))))
-            merit0 = ev.cost + rho * float(np.sum(np.abs(ev.constraints)))
+            c_w = 0.0 if feasibility else 1.0
+            merit0 = c_w * ev.cost + rho * float(np.sum(np.abs(ev.constraints)))
             accepted = False
             alpha = 1.0
-            for _ in range(4):
-                trial = self.problem.evaluate(a + alpha * step, t, state, t_eff, segs, fixed)
+            trial = ev
+            s_vec = np.zeros(n)
+            for _ in range(cfg.line_search_trials):
+                s_vec = alpha * step
+                trial = self.problem.evaluate(a + s_vec, t, state, t_eff, segs, fixed)
                 n_eval += 1
-                if trial.ok:
-                    merit = trial.cost + rho * float(np.sum(np.abs(trial.constraints)))
-                    if merit <= merit0 or alpha < 0.2:
+                # second-order corrections (against the Maratos effect: S is so
+                # curved that a good step's second-order violation outweighs its
+                # decrease of the cost): least-norm steps back onto S(A) = 0 with
+                # the trial point's exact Jacobian
+                for _soc in range(cfg.second_order_corrections + 1):
+                    if not trial.ok:
+                        break
+                    merit = c_w * trial.cost + rho * float(np.sum(np.abs(trial.constraints)))
+                    if merit < merit0:
                         accepted = True
                         break
+                    if _soc == cfg.second_order_corrections:
+                        break
+                    s_vec = s_vec + _least_norm_correction(hess, trial)
+                    trial = self.problem.evaluate(a + s_vec, t, state, t_eff, segs, fixed)
+                    n_eval += 1
+                if accepted:
+                    break
                 alpha *= 0.5
             it += 1
             if not accepted:
                 break
-            s_vec = alpha * step
             y_vec = (trial.cost_gradient + trial.constraint_jacobian.T @ lam) - grad_l
             # only the part of the curvature the model Hessian does not hold
-            self._bfgs_update(s_vec, y_vec - base @ s_vec, hess - base)
+            if not feasibility and not exact_hessian:
+                self._bfgs_update(s_vec, y_vec - base @ s_vec, hess - base)
             a = a + s_vec
             ev = trial
         return a, ev, it, n_eval, opt
+
+    def _lagrangian_hessian(self, ev: ProblemEvaluation, scale: FloatArray, t: float,
+                            state: FloatArray, t_eff: float,
+                            segs: list[tuple[float, FloatArray]],
+                            fixed: dict[str, float]) -> FloatArray:
+        """Hessian of L = I + lambda^T S by forward differences of the exact
+        gradient dL/dA, lambda the least-squares multipliers at A; symmetrised,
+        its eigenvalues floored so that it is positive definite."""
+        jac, g = ev.constraint_jacobian, ev.cost_gradient
+        lam = -np.linalg.lstsq(jac.T, g, rcond=None)[0]
+        grad0 = g + jac.T @ lam
+        n = ev.a.size
+        hess = np.zeros((n, n))
+        for j in range(n):
+            da = np.zeros(n)
+            da[j] = self.config.hessian_step / scale[j]
+            ej = self.problem.evaluate(ev.a + da, t, state, t_eff, segs, fixed)
+            if not ej.ok:
+                raise FloatingPointError(f"Hessian column {j}: {ej.message}")
+            hess[:, j] = (ej.cost_gradient + ej.constraint_jacobian.T @ lam - grad0) / da[j]
+        hess = 0.5 * (hess + hess.T)
+        w, v = np.linalg.eigh(hess)
+        floor = 1e-6 * max(float(np.max(np.abs(w))), 1e-12)
+        return (v * np.maximum(w, floor)) @ v.T
 
     def _bfgs_update(self, s: FloatArray, y: FloatArray, b: FloatArray) -> None:
         """Damped BFGS update (Powell) of the correction matrix b with step s and
@@ -334,12 +434,28 @@ class DTLandingController:
                 raise FloatingPointError("forced solver failure (test hook)")
             if not np.all(np.isfinite(x)):
                 raise ValueError("state is not finite")
-            a, ev, iters, n_eval, opt = self._solve(
-                t, x, a0, cfg.first_max_iterations if first else cfg.max_iterations)
+            rti = not first and cfg.real_time_iteration
+            if first:
+                # a cold start: onto S(A) = 0 first, then toward the optimum from there
+                a0, _, it0, ne0, _ = self._solve(t, x, a0, cfg.first_max_iterations,
+                                                 "feasibility")
+                a1, ev, it1, ne1, opt = self._solve(t, x, a0, cfg.first_max_iterations,
+                                                    exact_hessian=True)
+                # and back onto S(A) = 0 to the tolerance (the SQP's line search
+                # trades a little feasibility for cost)
+                a, ev, it2, ne2, _ = self._solve(t, x, a1, cfg.first_max_iterations,
+                                                 "feasibility")
+                iters, n_eval = it0 + it1 + it2, ne0 + ne1 + ne2
+            else:
+                a, ev, iters, n_eval, opt = self._solve(
+                    t, x, a0, cfg.max_iterations, "rti" if rti else "sqp")
             s_norm = float(np.max(np.abs(ev.constraints))) if ev.ok else math.inf
             if not ev.ok or not np.all(np.isfinite(a)):
                 raise FloatingPointError(ev.message or "planning failed")
-            if s_norm > cfg.constraint_tol or opt > cfg.optimality_tol:
+            if rti:
+                # the residual is the one the step corrects (at the previous program)
+                mode = "TRACKING" if s_norm <= cfg.tracking_tol else "NOT_CONVERGED"
+            elif s_norm > cfg.constraint_tol or opt > cfg.optimality_tol:
                 mode = "NOT_CONVERGED"
             self.a = a
             if s_norm < 1.0:

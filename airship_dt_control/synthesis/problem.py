@@ -251,8 +251,12 @@ class LandingProblem:
     """
 
     def __init__(self, vehicle: VehicleConfig, layout: ProgramLayout,
-                 weights: SynthesisWeights, x_target: float, tol: float = 1e-9) -> None:
+                 weights: SynthesisWeights, x_target: float, tol: float = 1e-9,
+                 hard_ground_speed: bool = True) -> None:
         self.vehicle = vehicle
+        #: ground speed zero at touchdown as a terminal condition (else a soft term of G)
+        self.hard_ground_speed = hard_ground_speed
+        self.n_terminal = N_TERMINAL + (1 if hard_ground_speed else 0)
         self.layout = layout
         self.weights = weights
         self.x_target = float(x_target)
@@ -349,8 +353,9 @@ class LandingProblem:
             n_steps += res.n_steps
             if res.outcome is not dt.Outcome.TIME_LIMIT or res.jacobian is None:
                 return ProblemEvaluation(a=a, ok=False,
-                                         constraints=np.full(N_TERMINAL, np.nan),
-                                         constraint_jacobian=np.zeros((N_TERMINAL, n_a)),
+                                         constraints=np.full(self.n_terminal, np.nan),
+                                         constraint_jacobian=np.zeros((self.n_terminal,
+                                                                       n_a)),
                                          cost=math.inf, cost_gradient=np.zeros(n_a),
                                          gn_hessian=np.zeros((n_a, n_a)), final_state=x,
                                          n_steps=n_steps,
@@ -374,12 +379,16 @@ class LandingProblem:
         js = np.vstack([g_h @ jx, g_hdot @ jx, g_x @ jx, g_th @ jx])
         # terminal soft part G (Gauss-Newton)
         w = self.weights
-        r = np.array([math.sqrt(w.terminal_ground_speed) * vg,
-                      math.sqrt(w.terminal_pitch_rate) * x[iq]])
         e_q = np.zeros(x.size)
         e_q[iq] = 1.0
-        jr = np.vstack([math.sqrt(w.terminal_ground_speed) * (g_vg @ jx),
-                        math.sqrt(w.terminal_pitch_rate) * (e_q @ jx)])
+        r = np.array([math.sqrt(w.terminal_pitch_rate) * x[iq]])
+        jr = math.sqrt(w.terminal_pitch_rate) * (e_q @ jx)[None, :]
+        if self.hard_ground_speed:
+            s_vec = np.append(s_vec, vg)
+            js = np.vstack([js, g_vg @ jx])
+        else:
+            r = np.append(r, math.sqrt(w.terminal_ground_speed) * vg)
+            jr = np.vstack([jr, math.sqrt(w.terminal_ground_speed) * (g_vg @ jx)])
         cost_total = cost + 0.5 * float(r @ r)
         grad_total = cost_grad + jr.T @ r
         return ProblemEvaluation(
