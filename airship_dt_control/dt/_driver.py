@@ -60,7 +60,7 @@ def _jet_d(c, d, nd, order, sw):  # pragma: no cover - replaced in kernels
 
 
 @njit(cache=True)
-def _init_consts(c, d4, nb):  # pragma: no cover - replaced in kernels
+def _init_consts(c, d, nd):  # pragma: no cover - replaced in kernels
     raise RuntimeError("the driver template is not a kernel")
 
 
@@ -266,7 +266,7 @@ def _init_call(c, d, nd, params, dparams):
         c[r, 0] = params[j]
         for m in range(nd):
             d[r, 0, m] = dparams[j, m]
-    _init_consts(c, _lanes(d), nd // LANES)
+    _init_consts(c, d, nd)
 
 
 @njit(cache=True)

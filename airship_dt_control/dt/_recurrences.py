@@ -9,24 +9,25 @@ that scale: sums term by term, products by Cauchy convolution, quotient,
 square root, power, exponential, logarithm, sine/cosine together, tangent,
 hyperbolic tangent, arc tangents.
 
-``d[i, k, m, l]`` holds the derivative of ``c[i, k]`` along seed direction
-``LANES m + l`` (forward-mode derivatives carried on the spectra): a 4-d view
-of the kernel's ``d[i, k, direction]``, whose directions are padded with zero
-seeds to ``nb`` blocks of ``LANES``. Each ``*_d`` function is the exact
+``d[i, k, m]`` holds the derivative of ``c[i, k]`` along seed direction m
+(forward-mode derivatives carried on the spectra), the directions padded with
+zero seeds to a multiple of ``LANES``. Each ``*_d`` recurrence is the exact
 derivative of its primal recurrence, runs after it at the same order (the
-derivatives never feed the primal spectra) and works block by block with one
-accumulator per lane: the lanes are independent chains of the same
-arithmetic, at constant offsets, which the compiler keeps in registers and
-packs into SIMD operations (an accumulation in ``d`` itself over a runtime
-number of directions can do neither).
+derivatives never feed the primal spectra) and works on a group of adjacent
+directions with one accumulator per lane: the lanes are independent chains of
+the same arithmetic, which the compiler keeps in registers and packs into SIMD
+operations (an accumulation in ``d`` itself over a runtime number of
+directions can do neither). They are written once, as templates, and expanded
+for the group widths by :func:`dual_source` into the text of every kernel.
 
 Everything here is compiled by numba and called from the generated kernels
-(:mod:`.codegen`); it has no Python-level API.
+(:mod:`.codegen`); it has no Python-level API but :func:`dual_source`.
 """
 
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 from numba import njit
@@ -47,34 +48,8 @@ def add(c, i, a, b, k):
 
 
 @njit(**_OPTS)
-def add_d(c, d, nb, i, a, b, k):
-    for m in range(nb):
-        x0 = d[a, k, m, 0] + d[b, k, m, 0]
-        x1 = d[a, k, m, 1] + d[b, k, m, 1]
-        x2 = d[a, k, m, 2] + d[b, k, m, 2]
-        x3 = d[a, k, m, 3] + d[b, k, m, 3]
-        d[i, k, m, 0] = x0
-        d[i, k, m, 1] = x1
-        d[i, k, m, 2] = x2
-        d[i, k, m, 3] = x3
-
-
-@njit(**_OPTS)
 def sub(c, i, a, b, k):
     c[i, k] = c[a, k] - c[b, k]
-
-
-@njit(**_OPTS)
-def sub_d(c, d, nb, i, a, b, k):
-    for m in range(nb):
-        x0 = d[a, k, m, 0] - d[b, k, m, 0]
-        x1 = d[a, k, m, 1] - d[b, k, m, 1]
-        x2 = d[a, k, m, 2] - d[b, k, m, 2]
-        x3 = d[a, k, m, 3] - d[b, k, m, 3]
-        d[i, k, m, 0] = x0
-        d[i, k, m, 1] = x1
-        d[i, k, m, 2] = x2
-        d[i, k, m, 3] = x3
 
 
 @njit(**_OPTS)
@@ -83,37 +58,9 @@ def neg(c, i, a, k):
 
 
 @njit(**_OPTS)
-def neg_d(c, d, nb, i, a, k):
-    for m in range(nb):
-        x0 = -d[a, k, m, 0]
-        x1 = -d[a, k, m, 1]
-        x2 = -d[a, k, m, 2]
-        x3 = -d[a, k, m, 3]
-        d[i, k, m, 0] = x0
-        d[i, k, m, 1] = x1
-        d[i, k, m, 2] = x2
-        d[i, k, m, 3] = x3
-
-
-@njit(**_OPTS)
 def scale(c, i, a, s, k):
     """x * s with s constant over the step (a level-0 node)."""
     c[i, k] = c[a, k] * c[s, 0]
-
-
-@njit(**_OPTS)
-def scale_d(c, d, nb, i, a, s, k):
-    cs = c[s, 0]
-    ca = c[a, k]
-    for m in range(nb):
-        x0 = d[a, k, m, 0] * cs + ca * d[s, 0, m, 0]
-        x1 = d[a, k, m, 1] * cs + ca * d[s, 0, m, 1]
-        x2 = d[a, k, m, 2] * cs + ca * d[s, 0, m, 2]
-        x3 = d[a, k, m, 3] * cs + ca * d[s, 0, m, 3]
-        d[i, k, m, 0] = x0
-        d[i, k, m, 1] = x1
-        d[i, k, m, 2] = x2
-        d[i, k, m, 3] = x3
 
 
 # --- products and quotients ---------------------------------------------------
@@ -125,26 +72,6 @@ def mul(c, i, a, b, k):
     for j in range(k + 1):
         s += c[a, k - j] * c[b, j]
     c[i, k] = s
-
-
-@njit(**_OPTS)
-def mul_d(c, d, nb, i, a, b, k):
-    for m in range(nb):
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        for j in range(k + 1):
-            ca = c[a, k - j]
-            cb = c[b, j]
-            s0 += d[a, k - j, m, 0] * cb + ca * d[b, j, m, 0]
-            s1 += d[a, k - j, m, 1] * cb + ca * d[b, j, m, 1]
-            s2 += d[a, k - j, m, 2] * cb + ca * d[b, j, m, 2]
-            s3 += d[a, k - j, m, 3] * cb + ca * d[b, j, m, 3]
-        d[i, k, m, 0] = s0
-        d[i, k, m, 1] = s1
-        d[i, k, m, 2] = s2
-        d[i, k, m, 3] = s3
 
 
 @njit(**_OPTS)
@@ -160,25 +87,6 @@ def square(c, i, a, k):
 
 
 @njit(**_OPTS)
-def square_d(c, d, nb, i, a, k):
-    for m in range(nb):
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        for j in range(k + 1):
-            ca = 2.0 * c[a, j]
-            s0 += ca * d[a, k - j, m, 0]
-            s1 += ca * d[a, k - j, m, 1]
-            s2 += ca * d[a, k - j, m, 2]
-            s3 += ca * d[a, k - j, m, 3]
-        d[i, k, m, 0] = s0
-        d[i, k, m, 1] = s1
-        d[i, k, m, 2] = s2
-        d[i, k, m, 3] = s3
-
-
-@njit(**_OPTS)
 def div(c, i, a, b, k):
     """w = a / b: w(k) = (a(k) - sum_{j=1..k} b(j) w(k-j)) / b(0)."""
     s = c[a, k]
@@ -188,50 +96,9 @@ def div(c, i, a, b, k):
 
 
 @njit(**_OPTS)
-def div_d(c, d, nb, i, a, b, k):
-    b0 = c[b, 0]
-    for m in range(nb):
-        s0 = d[a, k, m, 0]
-        s1 = d[a, k, m, 1]
-        s2 = d[a, k, m, 2]
-        s3 = d[a, k, m, 3]
-        for j in range(k + 1):
-            cw = c[i, k - j]
-            s0 -= d[b, j, m, 0] * cw
-            s1 -= d[b, j, m, 1] * cw
-            s2 -= d[b, j, m, 2] * cw
-            s3 -= d[b, j, m, 3] * cw
-        for j in range(1, k + 1):
-            cb = c[b, j]
-            s0 -= cb * d[i, k - j, m, 0]
-            s1 -= cb * d[i, k - j, m, 1]
-            s2 -= cb * d[i, k - j, m, 2]
-            s3 -= cb * d[i, k - j, m, 3]
-        d[i, k, m, 0] = s0 / b0
-        d[i, k, m, 1] = s1 / b0
-        d[i, k, m, 2] = s2 / b0
-        d[i, k, m, 3] = s3 / b0
-
-
-@njit(**_OPTS)
 def div_const(c, i, a, b, k):
     """w = a / b with b constant over the step."""
     c[i, k] = c[a, k] / c[b, 0]
-
-
-@njit(**_OPTS)
-def div_const_d(c, d, nb, i, a, b, k):
-    b0 = c[b, 0]
-    w = c[i, k]
-    for m in range(nb):
-        x0 = (d[a, k, m, 0] - w * d[b, 0, m, 0]) / b0
-        x1 = (d[a, k, m, 1] - w * d[b, 0, m, 1]) / b0
-        x2 = (d[a, k, m, 2] - w * d[b, 0, m, 2]) / b0
-        x3 = (d[a, k, m, 3] - w * d[b, 0, m, 3]) / b0
-        d[i, k, m, 0] = x0
-        d[i, k, m, 1] = x1
-        d[i, k, m, 2] = x2
-        d[i, k, m, 3] = x3
 
 
 # --- algebraic functions --------------------------------------------------------
@@ -249,26 +116,6 @@ def sqrt(c, i, a, k):
 
 
 @njit(**_OPTS)
-def sqrt_d(c, d, nb, i, a, k):
-    w0 = c[i, 0]
-    for m in range(nb):
-        s0 = d[a, k, m, 0]
-        s1 = d[a, k, m, 1]
-        s2 = d[a, k, m, 2]
-        s3 = d[a, k, m, 3]
-        for j in range(1, k + 1):
-            cw = 2.0 * c[i, j]
-            s0 -= cw * d[i, k - j, m, 0]
-            s1 -= cw * d[i, k - j, m, 1]
-            s2 -= cw * d[i, k - j, m, 2]
-            s3 -= cw * d[i, k - j, m, 3]
-        d[i, k, m, 0] = s0 / (2.0 * w0)
-        d[i, k, m, 1] = s1 / (2.0 * w0)
-        d[i, k, m, 2] = s2 / (2.0 * w0)
-        d[i, k, m, 3] = s3 / (2.0 * w0)
-
-
-@njit(**_OPTS)
 def power(c, i, a, alpha, k):
     """w = a^alpha (real alpha): k a(0) w(k) = sum_{j<k} (alpha(k-j) - j) a(k-j) w(j)."""
     if k == 0:
@@ -278,41 +125,6 @@ def power(c, i, a, alpha, k):
     for j in range(k):
         s += (alpha * (k - j) - j) * c[a, k - j] * c[i, j]
     c[i, k] = s / (k * c[a, 0])
-
-
-@njit(**_OPTS)
-def power_d(c, d, nb, i, a, alpha, k):
-    a0 = c[a, 0]
-    if k == 0:
-        f = alpha * a0 ** (alpha - 1.0)
-        for m in range(nb):
-            x0 = f * d[a, 0, m, 0]
-            x1 = f * d[a, 0, m, 1]
-            x2 = f * d[a, 0, m, 2]
-            x3 = f * d[a, 0, m, 3]
-            d[i, 0, m, 0] = x0
-            d[i, 0, m, 1] = x1
-            d[i, 0, m, 2] = x2
-            d[i, 0, m, 3] = x3
-        return
-    wk = c[i, k]
-    for m in range(nb):
-        s0 = -k * d[a, 0, m, 0] * wk
-        s1 = -k * d[a, 0, m, 1] * wk
-        s2 = -k * d[a, 0, m, 2] * wk
-        s3 = -k * d[a, 0, m, 3] * wk
-        for j in range(k):
-            f = alpha * (k - j) - j
-            ca = f * c[a, k - j]
-            cw = f * c[i, j]
-            s0 += d[a, k - j, m, 0] * cw + ca * d[i, j, m, 0]
-            s1 += d[a, k - j, m, 1] * cw + ca * d[i, j, m, 1]
-            s2 += d[a, k - j, m, 2] * cw + ca * d[i, j, m, 2]
-            s3 += d[a, k - j, m, 3] * cw + ca * d[i, j, m, 3]
-        d[i, k, m, 0] = s0 / (k * a0)
-        d[i, k, m, 1] = s1 / (k * a0)
-        d[i, k, m, 2] = s2 / (k * a0)
-        d[i, k, m, 3] = s3 / (k * a0)
 
 
 # --- exponential and logarithm ----------------------------------------------------
@@ -330,38 +142,6 @@ def exp(c, i, a, k):
 
 
 @njit(**_OPTS)
-def exp_d(c, d, nb, i, a, k):
-    if k == 0:
-        w0 = c[i, 0]
-        for m in range(nb):
-            x0 = w0 * d[a, 0, m, 0]
-            x1 = w0 * d[a, 0, m, 1]
-            x2 = w0 * d[a, 0, m, 2]
-            x3 = w0 * d[a, 0, m, 3]
-            d[i, 0, m, 0] = x0
-            d[i, 0, m, 1] = x1
-            d[i, 0, m, 2] = x2
-            d[i, 0, m, 3] = x3
-        return
-    for m in range(nb):
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        for j in range(1, k + 1):
-            ca = j * c[a, j]
-            cw = j * c[i, k - j]
-            s0 += d[a, j, m, 0] * cw + ca * d[i, k - j, m, 0]
-            s1 += d[a, j, m, 1] * cw + ca * d[i, k - j, m, 1]
-            s2 += d[a, j, m, 2] * cw + ca * d[i, k - j, m, 2]
-            s3 += d[a, j, m, 3] * cw + ca * d[i, k - j, m, 3]
-        d[i, k, m, 0] = s0 / k
-        d[i, k, m, 1] = s1 / k
-        d[i, k, m, 2] = s2 / k
-        d[i, k, m, 3] = s3 / k
-
-
-@njit(**_OPTS)
 def log(c, i, a, k):
     """w = ln(a): a(0) w(k) = a(k) - (1/k) sum_{j=1..k-1} j w(j) a(k-j)."""
     if k == 0:
@@ -371,39 +151,6 @@ def log(c, i, a, k):
     for j in range(1, k):
         s += j * c[i, j] * c[a, k - j]
     c[i, k] = (c[a, k] - s / k) / c[a, 0]
-
-
-@njit(**_OPTS)
-def log_d(c, d, nb, i, a, k):
-    a0 = c[a, 0]
-    if k == 0:
-        for m in range(nb):
-            x0 = d[a, 0, m, 0] / a0
-            x1 = d[a, 0, m, 1] / a0
-            x2 = d[a, 0, m, 2] / a0
-            x3 = d[a, 0, m, 3] / a0
-            d[i, 0, m, 0] = x0
-            d[i, 0, m, 1] = x1
-            d[i, 0, m, 2] = x2
-            d[i, 0, m, 3] = x3
-        return
-    wk = c[i, k]
-    for m in range(nb):
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        for j in range(1, k):
-            cw = j * c[i, j]
-            ca = j * c[a, k - j]
-            s0 += d[i, j, m, 0] * ca + cw * d[a, k - j, m, 0]
-            s1 += d[i, j, m, 1] * ca + cw * d[a, k - j, m, 1]
-            s2 += d[i, j, m, 2] * ca + cw * d[a, k - j, m, 2]
-            s3 += d[i, j, m, 3] * ca + cw * d[a, k - j, m, 3]
-        d[i, k, m, 0] = (d[a, k, m, 0] - s0 / k - wk * d[a, 0, m, 0]) / a0
-        d[i, k, m, 1] = (d[a, k, m, 1] - s1 / k - wk * d[a, 0, m, 1]) / a0
-        d[i, k, m, 2] = (d[a, k, m, 2] - s2 / k - wk * d[a, 0, m, 2]) / a0
-        d[i, k, m, 3] = (d[a, k, m, 3] - s3 / k - wk * d[a, 0, m, 3]) / a0
 
 
 # --- trigonometric and hyperbolic ----------------------------------------------------
@@ -424,56 +171,6 @@ def sincos(c, s_row, c_row, a, k):
         sc += ja * c[s_row, k - j]
     c[s_row, k] = ss / k
     c[c_row, k] = -sc / k
-
-
-@njit(**_OPTS)
-def sincos_d(c, d, nb, s_row, c_row, a, k):
-    if k == 0:
-        s0 = c[s_row, 0]
-        c0 = c[c_row, 0]
-        for m in range(nb):
-            x0 = d[a, 0, m, 0]
-            x1 = d[a, 0, m, 1]
-            x2 = d[a, 0, m, 2]
-            x3 = d[a, 0, m, 3]
-            d[s_row, 0, m, 0] = c0 * x0
-            d[s_row, 0, m, 1] = c0 * x1
-            d[s_row, 0, m, 2] = c0 * x2
-            d[s_row, 0, m, 3] = c0 * x3
-            d[c_row, 0, m, 0] = -s0 * x0
-            d[c_row, 0, m, 1] = -s0 * x1
-            d[c_row, 0, m, 2] = -s0 * x2
-            d[c_row, 0, m, 3] = -s0 * x3
-        return
-    for m in range(nb):
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        q0 = 0.0
-        q1 = 0.0
-        q2 = 0.0
-        q3 = 0.0
-        for j in range(1, k + 1):
-            ja = j * c[a, j]
-            jcc = j * c[c_row, k - j]
-            jcs = j * c[s_row, k - j]
-            s0 += d[a, j, m, 0] * jcc + ja * d[c_row, k - j, m, 0]
-            s1 += d[a, j, m, 1] * jcc + ja * d[c_row, k - j, m, 1]
-            s2 += d[a, j, m, 2] * jcc + ja * d[c_row, k - j, m, 2]
-            s3 += d[a, j, m, 3] * jcc + ja * d[c_row, k - j, m, 3]
-            q0 -= d[a, j, m, 0] * jcs + ja * d[s_row, k - j, m, 0]
-            q1 -= d[a, j, m, 1] * jcs + ja * d[s_row, k - j, m, 1]
-            q2 -= d[a, j, m, 2] * jcs + ja * d[s_row, k - j, m, 2]
-            q3 -= d[a, j, m, 3] * jcs + ja * d[s_row, k - j, m, 3]
-        d[s_row, k, m, 0] = s0 / k
-        d[s_row, k, m, 1] = s1 / k
-        d[s_row, k, m, 2] = s2 / k
-        d[s_row, k, m, 3] = s3 / k
-        d[c_row, k, m, 0] = q0 / k
-        d[c_row, k, m, 1] = q1 / k
-        d[c_row, k, m, 2] = q2 / k
-        d[c_row, k, m, 3] = q3 / k
 
 
 @njit(**_OPTS)
@@ -498,57 +195,6 @@ def tan_like(c, i, v, a, sgn, k):
 
 
 @njit(**_OPTS)
-def tan_like_d(c, d, nb, i, v, a, sgn, k):
-    if k == 0:
-        v0 = c[v, 0]
-        w0 = c[i, 0]
-        for m in range(nb):
-            x0 = v0 * d[a, 0, m, 0]
-            x1 = v0 * d[a, 0, m, 1]
-            x2 = v0 * d[a, 0, m, 2]
-            x3 = v0 * d[a, 0, m, 3]
-            d[i, 0, m, 0] = x0
-            d[i, 0, m, 1] = x1
-            d[i, 0, m, 2] = x2
-            d[i, 0, m, 3] = x3
-            d[v, 0, m, 0] = sgn * 2.0 * w0 * x0
-            d[v, 0, m, 1] = sgn * 2.0 * w0 * x1
-            d[v, 0, m, 2] = sgn * 2.0 * w0 * x2
-            d[v, 0, m, 3] = sgn * 2.0 * w0 * x3
-        return
-    for m in range(nb):
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        for j in range(1, k + 1):
-            ja = j * c[a, j]
-            jv = j * c[v, k - j]
-            s0 += d[a, j, m, 0] * jv + ja * d[v, k - j, m, 0]
-            s1 += d[a, j, m, 1] * jv + ja * d[v, k - j, m, 1]
-            s2 += d[a, j, m, 2] * jv + ja * d[v, k - j, m, 2]
-            s3 += d[a, j, m, 3] * jv + ja * d[v, k - j, m, 3]
-        d[i, k, m, 0] = s0 / k
-        d[i, k, m, 1] = s1 / k
-        d[i, k, m, 2] = s2 / k
-        d[i, k, m, 3] = s3 / k
-        q0 = 0.0
-        q1 = 0.0
-        q2 = 0.0
-        q3 = 0.0
-        for j in range(k + 1):
-            cw = 2.0 * sgn * c[i, j]
-            q0 += cw * d[i, k - j, m, 0]
-            q1 += cw * d[i, k - j, m, 1]
-            q2 += cw * d[i, k - j, m, 2]
-            q3 += cw * d[i, k - j, m, 3]
-        d[v, k, m, 0] = q0
-        d[v, k, m, 1] = q1
-        d[v, k, m, 2] = q2
-        d[v, k, m, 3] = q3
-
-
-@njit(**_OPTS)
 def atan(c, i, dd, a, k):
     """w = atan(a) with dd = 1 + a^2: sum_{j=1..k} j w(j) dd(k-j) = k a(k)."""
     q = 0.0
@@ -562,48 +208,6 @@ def atan(c, i, dd, a, k):
     for j in range(1, k):
         s -= j * c[i, j] * c[dd, k - j]
     c[i, k] = s / (k * c[dd, 0])
-
-
-@njit(**_OPTS)
-def atan_d(c, d, nb, i, dd, a, k):
-    d0 = c[dd, 0]
-    wk = c[i, k]
-    for m in range(nb):
-        q0 = 0.0
-        q1 = 0.0
-        q2 = 0.0
-        q3 = 0.0
-        for j in range(k + 1):
-            ca = 2.0 * c[a, j]
-            q0 += ca * d[a, k - j, m, 0]
-            q1 += ca * d[a, k - j, m, 1]
-            q2 += ca * d[a, k - j, m, 2]
-            q3 += ca * d[a, k - j, m, 3]
-        d[dd, k, m, 0] = q0
-        d[dd, k, m, 1] = q1
-        d[dd, k, m, 2] = q2
-        d[dd, k, m, 3] = q3
-        if k == 0:
-            d[i, 0, m, 0] = d[a, 0, m, 0] / d0
-            d[i, 0, m, 1] = d[a, 0, m, 1] / d0
-            d[i, 0, m, 2] = d[a, 0, m, 2] / d0
-            d[i, 0, m, 3] = d[a, 0, m, 3] / d0
-            continue
-        s0 = k * d[a, k, m, 0] - k * d[dd, 0, m, 0] * wk
-        s1 = k * d[a, k, m, 1] - k * d[dd, 0, m, 1] * wk
-        s2 = k * d[a, k, m, 2] - k * d[dd, 0, m, 2] * wk
-        s3 = k * d[a, k, m, 3] - k * d[dd, 0, m, 3] * wk
-        for j in range(1, k):
-            jw = j * c[i, j]
-            jd = j * c[dd, k - j]
-            s0 -= d[i, j, m, 0] * jd + jw * d[dd, k - j, m, 0]
-            s1 -= d[i, j, m, 1] * jd + jw * d[dd, k - j, m, 1]
-            s2 -= d[i, j, m, 2] * jd + jw * d[dd, k - j, m, 2]
-            s3 -= d[i, j, m, 3] * jd + jw * d[dd, k - j, m, 3]
-        d[i, k, m, 0] = s0 / (k * d0)
-        d[i, k, m, 1] = s1 / (k * d0)
-        d[i, k, m, 2] = s2 / (k * d0)
-        d[i, k, m, 3] = s3 / (k * d0)
 
 
 @njit(**_OPTS)
@@ -625,65 +229,6 @@ def atan2(c, i, dd, y, x, k):
     c[i, k] = e / (k * c[dd, 0])
 
 
-@njit(**_OPTS)
-def atan2_d(c, d, nb, i, dd, y, x, k):
-    d0 = c[dd, 0]
-    wk = c[i, k]
-    for m in range(nb):
-        q0 = 0.0
-        q1 = 0.0
-        q2 = 0.0
-        q3 = 0.0
-        for j in range(k + 1):
-            cx = 2.0 * c[x, j]
-            cy = 2.0 * c[y, j]
-            q0 += cx * d[x, k - j, m, 0] + cy * d[y, k - j, m, 0]
-            q1 += cx * d[x, k - j, m, 1] + cy * d[y, k - j, m, 1]
-            q2 += cx * d[x, k - j, m, 2] + cy * d[y, k - j, m, 2]
-            q3 += cx * d[x, k - j, m, 3] + cy * d[y, k - j, m, 3]
-        d[dd, k, m, 0] = q0
-        d[dd, k, m, 1] = q1
-        d[dd, k, m, 2] = q2
-        d[dd, k, m, 3] = q3
-        if k == 0:
-            x0 = c[x, 0]
-            y0 = c[y, 0]
-            d[i, 0, m, 0] = (x0 * d[y, 0, m, 0] - y0 * d[x, 0, m, 0]) / d0
-            d[i, 0, m, 1] = (x0 * d[y, 0, m, 1] - y0 * d[x, 0, m, 1]) / d0
-            d[i, 0, m, 2] = (x0 * d[y, 0, m, 2] - y0 * d[x, 0, m, 2]) / d0
-            d[i, 0, m, 3] = (x0 * d[y, 0, m, 3] - y0 * d[x, 0, m, 3]) / d0
-            continue
-        s0 = -k * d[dd, 0, m, 0] * wk
-        s1 = -k * d[dd, 0, m, 1] * wk
-        s2 = -k * d[dd, 0, m, 2] * wk
-        s3 = -k * d[dd, 0, m, 3] * wk
-        for j in range(k):
-            f = j + 1.0
-            xa = f * c[x, k - 1 - j]
-            yb = f * c[y, j + 1]
-            ya = f * c[y, k - 1 - j]
-            xb = f * c[x, j + 1]
-            s0 += (d[x, k - 1 - j, m, 0] * yb + xa * d[y, j + 1, m, 0]
-                   - d[y, k - 1 - j, m, 0] * xb - ya * d[x, j + 1, m, 0])
-            s1 += (d[x, k - 1 - j, m, 1] * yb + xa * d[y, j + 1, m, 1]
-                   - d[y, k - 1 - j, m, 1] * xb - ya * d[x, j + 1, m, 1])
-            s2 += (d[x, k - 1 - j, m, 2] * yb + xa * d[y, j + 1, m, 2]
-                   - d[y, k - 1 - j, m, 2] * xb - ya * d[x, j + 1, m, 2])
-            s3 += (d[x, k - 1 - j, m, 3] * yb + xa * d[y, j + 1, m, 3]
-                   - d[y, k - 1 - j, m, 3] * xb - ya * d[x, j + 1, m, 3])
-        for j in range(1, k):
-            jw = j * c[i, j]
-            jd = j * c[dd, k - j]
-            s0 -= d[i, j, m, 0] * jd + jw * d[dd, k - j, m, 0]
-            s1 -= d[i, j, m, 1] * jd + jw * d[dd, k - j, m, 1]
-            s2 -= d[i, j, m, 2] * jd + jw * d[dd, k - j, m, 2]
-            s3 -= d[i, j, m, 3] * jd + jw * d[dd, k - j, m, 3]
-        d[i, k, m, 0] = s0 / (k * d0)
-        d[i, k, m, 1] = s1 / (k * d0)
-        d[i, k, m, 2] = s2 / (k * d0)
-        d[i, k, m, 3] = s3 / (k * d0)
-
-
 # --- piecewise-analytic operations (branch fixed over a step) -------------------------
 
 @njit(**_OPTS)
@@ -694,42 +239,9 @@ def sgnsq(c, i, a, sgn, k):
 
 
 @njit(**_OPTS)
-def sgnsq_d(c, d, nb, i, a, sgn, k):
-    for m in range(nb):
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        s3 = 0.0
-        for j in range(k + 1):
-            ca = 2.0 * c[a, j]
-            s0 += ca * d[a, k - j, m, 0]
-            s1 += ca * d[a, k - j, m, 1]
-            s2 += ca * d[a, k - j, m, 2]
-            s3 += ca * d[a, k - j, m, 3]
-        d[i, k, m, 0] = s0 * sgn
-        d[i, k, m, 1] = s1 * sgn
-        d[i, k, m, 2] = s2 * sgn
-        d[i, k, m, 3] = s3 * sgn
-
-
-@njit(**_OPTS)
 def select(c, i, a, b, sgn, k):
     """where(cond, a, b) on a step where cond keeps the sign sgn."""
     c[i, k] = c[a, k] if sgn > 0 else c[b, k]
-
-
-@njit(**_OPTS)
-def select_d(c, d, nb, i, a, b, sgn, k):
-    src = a if sgn > 0 else b
-    for m in range(nb):
-        x0 = d[src, k, m, 0]
-        x1 = d[src, k, m, 1]
-        x2 = d[src, k, m, 2]
-        x3 = d[src, k, m, 3]
-        d[i, k, m, 0] = x0
-        d[i, k, m, 1] = x1
-        d[i, k, m, 2] = x2
-        d[i, k, m, 3] = x3
 
 
 @njit(**_OPTS)
@@ -743,6 +255,302 @@ def choose_sign(value, current, locked):
     if value < 0.0:
         return -1.0
     return current
+
+
+# --- derivative recurrences: templates of lane groups -------------------------------------
+#
+# Each ``*_d`` recurrence is written once below for one group of lanes, as the
+# text of a function; :func:`dual_source` expands it for the group widths in
+# ``WIDTHS`` and writes the dispatcher that covers nd directions with them.
+# A line that holds ``@`` is repeated once per lane l of the group: ``name@``
+# becomes ``name<l>`` (one scalar accumulator per lane) and ``[.., @]`` the
+# direction ``m + l`` of ``d[row, order, direction]``. The lanes of a group are
+# independent chains of the same arithmetic on adjacent directions, which the
+# SLP vectoriser packs into SIMD operations (three 4-wide registers for a group
+# of 12): a convolution's primal factors are loaded once per term for every
+# lane of the group, its loop runs once per group instead of once per 4 lanes,
+# and the accumulators' add latency is hidden by the group's independent chains.
+# Each lane's arithmetic is the same in every width (and the same as the
+# primal recurrence's derivative written out term by term), so a direction's
+# derivatives do not depend on the width that computed them.
+
+#: group widths, widest first; nd (a multiple of LANES) is covered greedily
+WIDTHS = (12, 8, 4)
+
+_DUAL_TEMPLATES = {
+    # --- sums and scaling
+    "add_d": ("i, a, b", """
+    x@ = d[a, k, @] + d[b, k, @]
+    d[i, k, @] = x@
+"""),
+    "sub_d": ("i, a, b", """
+    x@ = d[a, k, @] - d[b, k, @]
+    d[i, k, @] = x@
+"""),
+    "neg_d": ("i, a", """
+    x@ = -d[a, k, @]
+    d[i, k, @] = x@
+"""),
+    # x * s with s constant over the step (a level-0 node)
+    "scale_d": ("i, a, s", """
+    cs = c[s, 0]
+    ca = c[a, k]
+    x@ = d[a, k, @] * cs + ca * d[s, 0, @]
+    d[i, k, @] = x@
+"""),
+    # --- products and quotients
+    "mul_d": ("i, a, b", """
+    s@ = 0.0
+    for j in range(k + 1):
+        ca = c[a, k - j]
+        cb = c[b, j]
+        s@ += d[a, k - j, @] * cb + ca * d[b, j, @]
+    d[i, k, @] = s@
+"""),
+    "square_d": ("i, a", """
+    s@ = 0.0
+    for j in range(k + 1):
+        ca = 2.0 * c[a, j]
+        s@ += ca * d[a, k - j, @]
+    d[i, k, @] = s@
+"""),
+    "div_d": ("i, a, b", """
+    b0 = c[b, 0]
+    s@ = d[a, k, @]
+    for j in range(k + 1):
+        cw = c[i, k - j]
+        s@ -= d[b, j, @] * cw
+    for j in range(1, k + 1):
+        cb = c[b, j]
+        s@ -= cb * d[i, k - j, @]
+    d[i, k, @] = s@ / b0
+"""),
+    "div_const_d": ("i, a, b", """
+    b0 = c[b, 0]
+    w = c[i, k]
+    x@ = (d[a, k, @] - w * d[b, 0, @]) / b0
+    d[i, k, @] = x@
+"""),
+    # --- algebraic functions
+    "sqrt_d": ("i, a", """
+    w0 = c[i, 0]
+    s@ = d[a, k, @]
+    for j in range(1, k + 1):
+        cw = 2.0 * c[i, j]
+        s@ -= cw * d[i, k - j, @]
+    d[i, k, @] = s@ / (2.0 * w0)
+"""),
+    "power_d": ("i, a, alpha", """
+    a0 = c[a, 0]
+    if k == 0:
+        f = alpha * a0 ** (alpha - 1.0)
+        x@ = f * d[a, 0, @]
+        d[i, 0, @] = x@
+        return
+    wk = c[i, k]
+    s@ = -k * d[a, 0, @] * wk
+    for j in range(k):
+        f = alpha * (k - j) - j
+        ca = f * c[a, k - j]
+        cw = f * c[i, j]
+        s@ += d[a, k - j, @] * cw + ca * d[i, j, @]
+    d[i, k, @] = s@ / (k * a0)
+"""),
+    # --- exponential and logarithm
+    "exp_d": ("i, a", """
+    if k == 0:
+        w0 = c[i, 0]
+        x@ = w0 * d[a, 0, @]
+        d[i, 0, @] = x@
+        return
+    s@ = 0.0
+    for j in range(1, k + 1):
+        ca = j * c[a, j]
+        cw = j * c[i, k - j]
+        s@ += d[a, j, @] * cw + ca * d[i, k - j, @]
+    d[i, k, @] = s@ / k
+"""),
+    "log_d": ("i, a", """
+    a0 = c[a, 0]
+    if k == 0:
+        x@ = d[a, 0, @] / a0
+        d[i, 0, @] = x@
+        return
+    wk = c[i, k]
+    s@ = 0.0
+    for j in range(1, k):
+        cw = j * c[i, j]
+        ca = j * c[a, k - j]
+        s@ += d[i, j, @] * ca + cw * d[a, k - j, @]
+    d[i, k, @] = (d[a, k, @] - s@ / k - wk * d[a, 0, @]) / a0
+"""),
+    # --- trigonometric and hyperbolic
+    "sincos_d": ("s_row, c_row, a", """
+    if k == 0:
+        sn0 = c[s_row, 0]
+        cs0 = c[c_row, 0]
+        x@ = d[a, 0, @]
+        d[s_row, 0, @] = cs0 * x@
+        d[c_row, 0, @] = -sn0 * x@
+        return
+    s@ = 0.0
+    q@ = 0.0
+    for j in range(1, k + 1):
+        ja = j * c[a, j]
+        jcc = j * c[c_row, k - j]
+        jcs = j * c[s_row, k - j]
+        s@ += d[a, j, @] * jcc + ja * d[c_row, k - j, @]
+        q@ -= d[a, j, @] * jcs + ja * d[s_row, k - j, @]
+    d[s_row, k, @] = s@ / k
+    d[c_row, k, @] = q@ / k
+"""),
+    "tan_like_d": ("i, v, a, sgn", """
+    if k == 0:
+        v0 = c[v, 0]
+        w0 = c[i, 0]
+        x@ = v0 * d[a, 0, @]
+        d[i, 0, @] = x@
+        d[v, 0, @] = sgn * 2.0 * w0 * x@
+        return
+    s@ = 0.0
+    for j in range(1, k + 1):
+        ja = j * c[a, j]
+        jv = j * c[v, k - j]
+        s@ += d[a, j, @] * jv + ja * d[v, k - j, @]
+    d[i, k, @] = s@ / k
+    q@ = 0.0
+    for j in range(k + 1):
+        cw = 2.0 * sgn * c[i, j]
+        q@ += cw * d[i, k - j, @]
+    d[v, k, @] = q@
+"""),
+    "atan_d": ("i, dd, a", """
+    d0 = c[dd, 0]
+    wk = c[i, k]
+    q@ = 0.0
+    for j in range(k + 1):
+        ca = 2.0 * c[a, j]
+        q@ += ca * d[a, k - j, @]
+    d[dd, k, @] = q@
+    if k == 0:
+        d[i, 0, @] = d[a, 0, @] / d0
+        return
+    s@ = k * d[a, k, @] - k * d[dd, 0, @] * wk
+    for j in range(1, k):
+        jw = j * c[i, j]
+        jd = j * c[dd, k - j]
+        s@ -= d[i, j, @] * jd + jw * d[dd, k - j, @]
+    d[i, k, @] = s@ / (k * d0)
+"""),
+    "atan2_d": ("i, dd, y, x", """
+    d0 = c[dd, 0]
+    wk = c[i, k]
+    q@ = 0.0
+    for j in range(k + 1):
+        cx = 2.0 * c[x, j]
+        cy = 2.0 * c[y, j]
+        q@ += cx * d[x, k - j, @] + cy * d[y, k - j, @]
+    d[dd, k, @] = q@
+    if k == 0:
+        x0 = c[x, 0]
+        y0 = c[y, 0]
+        d[i, 0, @] = (x0 * d[y, 0, @] - y0 * d[x, 0, @]) / d0
+        return
+    s@ = -k * d[dd, 0, @] * wk
+    for j in range(k):
+        f = j + 1.0
+        xa = f * c[x, k - 1 - j]
+        yb = f * c[y, j + 1]
+        ya = f * c[y, k - 1 - j]
+        xb = f * c[x, j + 1]
+        s@ += (d[x, k - 1 - j, @] * yb + xa * d[y, j + 1, @]
+               - d[y, k - 1 - j, @] * xb - ya * d[x, j + 1, @])
+    for j in range(1, k):
+        jw = j * c[i, j]
+        jd = j * c[dd, k - j]
+        s@ -= d[i, j, @] * jd + jw * d[dd, k - j, @]
+    d[i, k, @] = s@ / (k * d0)
+"""),
+    # --- piecewise-analytic operations (branch fixed over a step)
+    "sgnsq_d": ("i, a, sgn", """
+    s@ = 0.0
+    for j in range(k + 1):
+        ca = 2.0 * c[a, j]
+        s@ += ca * d[a, k - j, @]
+    d[i, k, @] = s@ * sgn
+"""),
+    # x|x| = sgn x^2 when the dual of x^2 (row sq) is already computed at order
+    # k: the same sum as sgnsq_d's, times sgn
+    "sgnsq_sq_d": ("i, sq, sgn", """
+    d[i, k, @] = d[sq, k, @] * sgn
+"""),
+    "select_d": ("i, a, b, sgn", """
+    src = a if sgn > 0 else b
+    x@ = d[src, k, @]
+    d[i, k, @] = x@
+"""),
+}
+
+_LANE_NAME = re.compile(r"(?<=\w)@")
+_LANE_INDEX = re.compile(r", @\]")
+
+
+def _expand(body: str, width: int) -> list[str]:
+    """The body's statements, those with ``@`` once per lane (a statement
+    continued over several lines, inside parentheses, is repeated whole)."""
+    statements: list[list[str]] = []
+    depth = 0
+    for line in body.strip("\n").splitlines():
+        if depth:
+            statements[-1].append(line)
+        else:
+            statements.append([line])
+        depth += line.count("(") + line.count("[") - line.count(")") - line.count("]")
+    out: list[str] = []
+    for st in statements:
+        if not any("@" in line for line in st):
+            out += st
+            continue
+        for lane in range(width):
+            off = f", m + U{lane}]" if lane else ", m]"
+            out += [_LANE_INDEX.sub(off, _LANE_NAME.sub(str(lane), line)) for line in st]
+    return out
+
+
+#: the lane offsets within a group, unsigned: an index ``m + l`` of unsigned
+#: m needs no negative-index wraparound, so the lanes' addresses are known to
+#: be adjacent and their loads and stores become vector ones
+U1 = np.uint64(1)
+U2 = np.uint64(2)
+U3 = np.uint64(3)
+U4 = np.uint64(4)
+U5 = np.uint64(5)
+U6 = np.uint64(6)
+U7 = np.uint64(7)
+U8 = np.uint64(8)
+U9 = np.uint64(9)
+U10 = np.uint64(10)
+U11 = np.uint64(11)
+
+
+def dual_source() -> str:
+    """The text of the derivative recurrences: for each op, one function per
+    group width (``<op><width>(c, d, m, <args>, k)``: the directions m ..
+    m + width - 1) and the dispatcher ``<op>(c, d, nd, <args>, k)`` that the
+    generated kernels call, with nd a multiple of LANES."""
+    deco = '@njit(cache=True, nogil=True, error_model="numpy")'
+    src: list[str] = []
+    for name, (args, body) in _DUAL_TEMPLATES.items():
+        for w in WIDTHS:
+            src += ["", "", deco, f"def {name}{w}(c, d, m, {args}, k):", *_expand(body, w)]
+        src += ["", "", deco, f"def {name}(c, d, nd, {args}, k):", "    m = 0"]
+        w0 = WIDTHS[0]
+        src += [f"    while nd - m >= {w0}:",
+                f"        {name}{w0}(c, d, np.uint64(m), {args}, k)", f"        m += {w0}"]
+        for n_w, w in enumerate(WIDTHS[1:]):
+            src += [f"    {'if' if n_w == 0 else 'elif'} nd - m == {w}:",
+                    f"        {name}{w}(c, d, np.uint64(m), {args}, k)"]
+    return "\n".join(src) + "\n"
 
 
 # keep numpy imported for the generated modules' namespace

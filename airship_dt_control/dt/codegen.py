@@ -17,10 +17,14 @@ rows of running costs. The generator writes two functions:
 ``_jet_d``
     when sensitivities are asked for, after ``_jet`` (the primal spectra do
     not depend on their derivatives): the derivatives of the time-varying
-    nodes that depend on a state or a parameter, order by order.
+    nodes that depend on a state or a parameter, order by order; at each
+    order the directions are covered by groups of lanes (12, 8 or 4 wide,
+    widest first), each chunk of the recurrence written once per width so
+    that its derivative recurrences inline (:func:`._recurrences.dual_source`).
 
-The kernel module is the text of :mod:`._driver` followed by these functions
-and the layout constants. It is written under the kernel cache directory
+The kernel module is the text of :mod:`._driver` followed by the derivative
+recurrences (:func:`._recurrences.dual_source`), these functions and the
+layout constants. It is written under the kernel cache directory
 with a name that hashes its whole text (so a change of the model, of the
 driver or of the recurrences gives a new module), and numba caches its
 compiled code beside it: a second process loads it without recompiling.
@@ -46,6 +50,7 @@ from typing import Any
 import numba
 import numba.core.config
 
+from ._recurrences import WIDTHS, dual_source
 from .errors import ModelDefinitionError
 from .model import TracedModel
 
@@ -54,6 +59,8 @@ __all__ = ["Kernel", "build_kernel", "kernel_cache_dir", "slp_vectorize"]
 _HERE = Path(__file__).resolve().parent
 _CHUNK_NODES = int(os.environ.get("AIRSHIP_DT_CHUNK", "24"))
 _LOADED: dict[str, ModuleType] = {}
+#: a derivative recurrence called on all nd directions
+_DUAL_CALL = re.compile(r"\b(\w+_d)\(c, d, nd, ")
 #: a bare integer argument of a generated recurrence call
 _INT_ARG = re.compile(r"(?<=[(, ])(-?\d+)(?=[,)])")
 
@@ -150,119 +157,6 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     for i, op in enumerate(g.op):
         seeded[i] = op in ("state", "param") or any(seeded[j] for j in g.args[i])
 
-    init_lines: list[str] = []
-    jet_blocks: list[list[str]] = []
-    dual_blocks: list[list[str]] = []
-    jet_rows: list[tuple[int, ...]] = []   # the graph nodes each block computes
-    dual_rows: list[tuple[int, ...]] = []
-    done_pairs: set[int] = set()
-
-    def emit(level0: bool, primal: str, dual: str, pre: str | None = None,
-             covers: tuple[int, ...] | None = None) -> None:
-        kk = "0" if level0 else "k"
-        # row numbers go in as int64, not as literals: numba would compile a
-        # specialisation of the recurrence for every distinct literal argument
-        primal = _INT_ARG.sub(r"I64(\1)", primal.replace("@K", kk))
-        dual = _INT_ARG.sub(r"I64(\1)", dual.replace("@K", kk))
-        ind = "    "
-        if level0:
-            init_lines.append(ind + primal)
-            if seeded[i]:
-                init_lines.append(ind + "if nb > 0:")
-                init_lines.append(ind + "    " + dual)
-            return
-        jet_blocks.append([ind + pre] if pre is not None else [])
-        jet_blocks[-1].append(ind + primal)
-        jet_rows.append(covers or (i,))
-        if seeded[i]:
-            dual_blocks.append([ind + dual])
-            dual_rows.append(covers or (i,))
-
-    for i, op in enumerate(g.op):
-        lv0 = g.level[i] == 0
-        a = g.args[i]
-        if op in ("time", "state", "param"):
-            continue
-        if op == "const":
-            init_lines.append(f"    c[{i}, 0] = {_lit(g.value[i])}")
-            continue
-        if op in ("add", "sub"):
-            emit(lv0, f"{op}(c, {i}, {a[0]}, {a[1]}, @K)",
-                 f"{op}_d(c, d4, nb, {i}, {a[0]}, {a[1]}, @K)")
-        elif op == "neg":
-            emit(lv0, f"neg(c, {i}, {a[0]}, @K)", f"neg_d(c, d4, nb, {i}, {a[0]}, @K)")
-        elif op == "mul":
-            x, y = a
-            if not lv0 and g.level[y] == 0:
-                emit(False, f"scale(c, {i}, {x}, {y}, @K)",
-                     f"scale_d(c, d4, nb, {i}, {x}, {y}, @K)")
-            elif not lv0 and g.level[x] == 0:
-                emit(False, f"scale(c, {i}, {y}, {x}, @K)",
-                     f"scale_d(c, d4, nb, {i}, {y}, {x}, @K)")
-            else:
-                emit(lv0, f"mul(c, {i}, {x}, {y}, @K)", f"mul_d(c, d4, nb, {i}, {x}, {y}, @K)")
-        elif op == "div":
-            x, y = a
-            fn = "div_const" if (lv0 or g.level[y] == 0) else "div"
-            emit(lv0, f"{fn}(c, {i}, {x}, {y}, @K)", f"{fn}_d(c, d4, nb, {i}, {x}, {y}, @K)")
-        elif op in ("square", "sqrt", "exp", "log"):
-            emit(lv0, f"{op}(c, {i}, {a[0]}, @K)", f"{op}_d(c, d4, nb, {i}, {a[0]}, @K)")
-        elif op == "pow":
-            al = _lit(g.value[i])
-            emit(lv0, f"power(c, {i}, {a[0]}, {al}, @K)",
-                 f"power_d(c, d4, nb, {i}, {a[0]}, {al}, @K)")
-        elif op in ("sin", "cos"):
-            if i in done_pairs:
-                continue
-            s_row, c_row = (i, partner[i]) if op == "sin" else (partner[i], i)
-            done_pairs.update((s_row, c_row))
-            emit(lv0, f"sincos(c, {s_row}, {c_row}, {a[0]}, @K)",
-                 f"sincos_d(c, d4, nb, {s_row}, {c_row}, {a[0]}, @K)", covers=(s_row, c_row))
-        elif op in ("tan", "tanh"):
-            sg = "1.0" if op == "tan" else "-1.0"
-            emit(lv0, f"tan_like(c, {i}, {hidden[i]}, {a[0]}, {sg}, @K)",
-                 f"tan_like_d(c, d4, nb, {i}, {hidden[i]}, {a[0]}, {sg}, @K)")
-        elif op == "atan":
-            emit(lv0, f"atan(c, {i}, {hidden[i]}, {a[0]}, @K)",
-                 f"atan_d(c, d4, nb, {i}, {hidden[i]}, {a[0]}, @K)")
-        elif op == "atan2":
-            emit(lv0, f"atan2(c, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)",
-                 f"atan2_d(c, d4, nb, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)")
-        elif op == "sgnsq":
-            if lv0:
-                emit(True, f"sgnsq(c, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)",
-                     f"sgnsq_d(c, d4, nb, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)")
-            else:
-                j = switch_index[i]
-                emit(False, f"sgnsq(c, {i}, {a[0]}, sw[{j}], k)",
-                     f"sgnsq_d(c, d4, nb, {i}, {a[0]}, sw[{j}], k)",
-                     pre=f"if k == 0: sw[{j}] = choose_sign(c[{a[0]}, 0], sw[{j}], lock[{j}])")
-        elif op == "where":
-            cnd, x, y = a
-            if lv0:
-                sgn = f"1.0 if c[{cnd}, 0] > 0.0 else -1.0"
-                emit(True, f"select(c, {i}, {x}, {y}, {sgn}, 0)",
-                     f"select_d(c, d4, nb, {i}, {x}, {y}, {sgn}, 0)")
-            else:
-                j = switch_index[i]
-                emit(False, f"select(c, {i}, {x}, {y}, sw[{j}], k)",
-                     f"select_d(c, d4, nb, {i}, {x}, {y}, sw[{j}], k)",
-                     pre=f"if k == 0: sw[{j}] = choose_sign(c[{cnd}, 0], sw[{j}], lock[{j}])")
-        else:  # pragma: no cover - every op of expr.OPS is handled above
-            raise ModelDefinitionError(f"no recurrence for operation {op!r} (node {i})")
-
-    state_rows = [*tm.state_nodes, *quad_rows]
-    rhs_rows = [*tm.rhs_nodes, *tm.cost_nodes]
-    upd: list[str] = []
-    for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
-        upd.append(f"        c[{s_row}, k + 1] = c[{f_row}, k] * inv")
-    dupd: list[str] = []
-    for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
-        dupd.append(f"            d[{s_row}, k + 1, m] = d[{f_row}, k, m] * inv")
-
-    nev = len(tm.event_nodes)
-    needs_last = 1 if (nev or tm.switch_nodes) else 0
-
     def cone(targets: list[int]) -> set[int]:
         """The time-varying nodes whose last order the last order of targets needs."""
         need: set[int] = set()
@@ -282,6 +176,130 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     top_p = cone([*sw_cond_rows, *tm.event_nodes])
     top_d = cone(list(tm.event_nodes))
 
+    # the time-varying square of each node that has one (x|x| = sgn x^2 reuses it)
+    square_of: dict[int, int] = {}
+    for i, op in enumerate(g.op):
+        if op == "square" and g.level[i] != 0:
+            square_of.setdefault(g.args[i][0], i)
+
+    init_lines: list[str] = []
+    jet_blocks: list[list[str]] = []
+    dual_blocks: list[list[str]] = []
+    jet_rows: list[tuple[int, ...]] = []   # the graph nodes each block computes
+    dual_rows: list[tuple[int, ...]] = []
+    done_pairs: set[int] = set()
+
+    def emit(level0: bool, primal: str, dual: str, pre: str | None = None,
+             covers: tuple[int, ...] | None = None) -> None:
+        kk = "0" if level0 else "k"
+        # row numbers go in as int64, not as literals: numba would compile a
+        # specialisation of the recurrence for every distinct literal argument
+        primal = _INT_ARG.sub(r"I64(\1)", primal.replace("@K", kk))
+        dual = _INT_ARG.sub(r"I64(\1)", dual.replace("@K", kk))
+        ind = "    "
+        if level0:
+            init_lines.append(ind + primal)
+            if seeded[i]:
+                init_lines.append(ind + "if nd > 0:")
+                init_lines.append(ind + "    " + dual)
+            return
+        jet_blocks.append([ind + pre] if pre is not None else [])
+        jet_blocks[-1].append(ind + primal)
+        jet_rows.append(covers or (i,))
+        if seeded[i]:
+            dual_blocks.append([ind + dual])
+            dual_rows.append(covers or (i,))
+
+    for i, op in enumerate(g.op):
+        lv0 = g.level[i] == 0
+        a = g.args[i]
+        if op in ("time", "state", "param"):
+            continue
+        if op == "const":
+            init_lines.append(f"    c[{i}, 0] = {_lit(g.value[i])}")
+            continue
+        if op in ("add", "sub"):
+            emit(lv0, f"{op}(c, {i}, {a[0]}, {a[1]}, @K)",
+                 f"{op}_d(c, d, nd, {i}, {a[0]}, {a[1]}, @K)")
+        elif op == "neg":
+            emit(lv0, f"neg(c, {i}, {a[0]}, @K)", f"neg_d(c, d, nd, {i}, {a[0]}, @K)")
+        elif op == "mul":
+            x, y = a
+            if not lv0 and g.level[y] == 0:
+                emit(False, f"scale(c, {i}, {x}, {y}, @K)",
+                     f"scale_d(c, d, nd, {i}, {x}, {y}, @K)")
+            elif not lv0 and g.level[x] == 0:
+                emit(False, f"scale(c, {i}, {y}, {x}, @K)",
+                     f"scale_d(c, d, nd, {i}, {y}, {x}, @K)")
+            else:
+                emit(lv0, f"mul(c, {i}, {x}, {y}, @K)", f"mul_d(c, d, nd, {i}, {x}, {y}, @K)")
+        elif op == "div":
+            x, y = a
+            fn = "div_const" if (lv0 or g.level[y] == 0) else "div"
+            emit(lv0, f"{fn}(c, {i}, {x}, {y}, @K)", f"{fn}_d(c, d, nd, {i}, {x}, {y}, @K)")
+        elif op in ("square", "sqrt", "exp", "log"):
+            emit(lv0, f"{op}(c, {i}, {a[0]}, @K)", f"{op}_d(c, d, nd, {i}, {a[0]}, @K)")
+        elif op == "pow":
+            al = _lit(g.value[i])
+            emit(lv0, f"power(c, {i}, {a[0]}, {al}, @K)",
+                 f"power_d(c, d, nd, {i}, {a[0]}, {al}, @K)")
+        elif op in ("sin", "cos"):
+            if i in done_pairs:
+                continue
+            s_row, c_row = (i, partner[i]) if op == "sin" else (partner[i], i)
+            done_pairs.update((s_row, c_row))
+            emit(lv0, f"sincos(c, {s_row}, {c_row}, {a[0]}, @K)",
+                 f"sincos_d(c, d, nd, {s_row}, {c_row}, {a[0]}, @K)", covers=(s_row, c_row))
+        elif op in ("tan", "tanh"):
+            sg = "1.0" if op == "tan" else "-1.0"
+            emit(lv0, f"tan_like(c, {i}, {hidden[i]}, {a[0]}, {sg}, @K)",
+                 f"tan_like_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, {sg}, @K)")
+        elif op == "atan":
+            emit(lv0, f"atan(c, {i}, {hidden[i]}, {a[0]}, @K)",
+                 f"atan_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, @K)")
+        elif op == "atan2":
+            emit(lv0, f"atan2(c, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)",
+                 f"atan2_d(c, d, nd, {i}, {hidden[i]}, {a[0]}, {a[1]}, @K)")
+        elif op == "sgnsq":
+            if lv0:
+                emit(True, f"sgnsq(c, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)",
+                     f"sgnsq_d(c, d, nd, {i}, {a[0]}, 1.0 if c[{a[0]}, 0] >= 0.0 else -1.0, 0)")
+            else:
+                j = switch_index[i]
+                sq = square_of.get(a[0], n)
+                if sq < i and (i not in top_d or sq in top_d):
+                    # the derivatives of x^2 at this order are already there
+                    dual = f"sgnsq_sq_d(c, d, nd, {i}, {sq}, sw[{j}], k)"
+                else:
+                    dual = f"sgnsq_d(c, d, nd, {i}, {a[0]}, sw[{j}], k)"
+                emit(False, f"sgnsq(c, {i}, {a[0]}, sw[{j}], k)", dual,
+                     pre=f"if k == 0: sw[{j}] = choose_sign(c[{a[0]}, 0], sw[{j}], lock[{j}])")
+        elif op == "where":
+            cnd, x, y = a
+            if lv0:
+                sgn = f"1.0 if c[{cnd}, 0] > 0.0 else -1.0"
+                emit(True, f"select(c, {i}, {x}, {y}, {sgn}, 0)",
+                     f"select_d(c, d, nd, {i}, {x}, {y}, {sgn}, 0)")
+            else:
+                j = switch_index[i]
+                emit(False, f"select(c, {i}, {x}, {y}, sw[{j}], k)",
+                     f"select_d(c, d, nd, {i}, {x}, {y}, sw[{j}], k)",
+                     pre=f"if k == 0: sw[{j}] = choose_sign(c[{cnd}, 0], sw[{j}], lock[{j}])")
+        else:  # pragma: no cover - every op of expr.OPS is handled above
+            raise ModelDefinitionError(f"no recurrence for operation {op!r} (node {i})")
+
+    state_rows = [*tm.state_nodes, *quad_rows]
+    rhs_rows = [*tm.rhs_nodes, *tm.cost_nodes]
+    upd: list[str] = []
+    for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
+        upd.append(f"        c[{s_row}, k + 1] = c[{f_row}, k] * inv")
+    dupd: list[str] = []
+    for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
+        dupd.append(f"            d[{s_row}, k + 1, m] = d[{f_row}, k, m] * inv")
+
+    nev = len(tm.event_nodes)
+    needs_last = 1 if (nev or tm.switch_nodes) else 0
+
     # numba's compile time grows faster than linearly with a function's size:
     # the recurrence is split into chunk functions of a few dozen nodes each
     chunk_src: list[str] = []
@@ -298,9 +316,32 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     calls = chunks(jet_blocks, "_jet_part", "c, k, sw, lock")
     tcalls = chunks([b for b, r in zip(jet_blocks, jet_rows, strict=True) if top_p & set(r)],
                     "_jet_top_part", "c, k, sw, lock")
-    dcalls = chunks(dual_blocks, "_jet_d_part", "c, d4, nb, k, sw")
-    dtcalls = chunks([b for b, r in zip(dual_blocks, dual_rows, strict=True)
-                      if top_d & set(r)], "_jet_d_top_part", "c, d4, nb, k, sw")
+    # the derivatives: every chunk once per lane-group width (its recurrences
+    # called at that width, so that they are small enough to be inlined), and
+    # the directions covered by groups, widest first
+    top_blocks = [b for b, r in zip(dual_blocks, dual_rows, strict=True) if top_d & set(r)]
+
+    def at_width(blocks: list[list[str]], w: int) -> list[list[str]]:
+        return [[_DUAL_CALL.sub(rf"\g<1>{w}(c, d, m, ", ln) for ln in b] for b in blocks]
+
+    def by_groups(blocks: list[list[str]], name: str, ind: str) -> list[str]:
+        if not blocks:
+            return []
+        calls = {w: chunks(at_width(blocks, w), f"{name}{w}_", "c, d, m, k, sw")
+                 for w in WIDTHS}
+        w0 = WIDTHS[0]
+        lines = [f"{ind}m = 0", f"{ind}while nd - m >= {w0}:",
+                 *(f"{ind}    {cl.replace('(c, d, m,', '(c, d, np.uint64(m),')}"
+                   for cl in calls[w0]),
+                 f"{ind}    m += {w0}"]
+        for n_w, w in enumerate(WIDTHS[1:]):
+            lines.append(f"{ind}{'if' if n_w == 0 else 'elif'} nd - m == {w}:")
+            lines += [f"{ind}    {cl.replace('(c, d, m,', '(c, d, np.uint64(m),')}"
+                      for cl in calls[w]]
+        return lines
+
+    dcalls = by_groups(dual_blocks, "_jet_d_part", "        ")
+    dtcalls = by_groups(top_blocks, "_jet_d_top_part", "    ")
     i64 = "dtype=np.int64"
     src = [
         "",
@@ -322,7 +363,7 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         "",
         "",
         "@njit(cache=True)",
-        "def _init_consts(c, d4, nb):",
+        "def _init_consts(c, d, nd):",
         *(init_lines or ["    pass"]),
         *chunk_src,
         "",
@@ -339,15 +380,13 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         "",
         "@njit(cache=True)",
         "def _jet_d(c, d, nd, order, sw):",
-        "    d4 = _lanes(d)",
-        "    nb = nd // LANES",
         "    for k in range(order):",
-        *("        " + cl for cl in dcalls),
+        *dcalls,
         "        inv = 1.0 / (k + 1)",
         "        for m in range(nd):",
         *dupd,
         "    k = order",
-        *("    " + cl for cl in dtcalls),
+        *dtcalls,
         "",
     ]
     return "\n".join(src), rows, len(tm.switch_nodes)
@@ -364,7 +403,8 @@ def build_kernel(tm: TracedModel, event_dirs: tuple[int, ...] = (),
         raise ValueError("one direction and one terminal flag per event are needed")
     driver = (_HERE / "_driver.py").read_text()
     recs = (_HERE / "_recurrences.py").read_text()
-    text = driver + body
+    text = driver + "\n\n# ==== derivative recurrences (_recurrences.dual_source) ====" + \
+        dual_source() + body
     digest = hashlib.sha256(
         (text + recs + numba.__version__ + sys.version).encode()).hexdigest()[:24]
     name = f"dtk_{digest}"
