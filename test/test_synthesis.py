@@ -87,9 +87,7 @@ def test_the_solve_converges_to_the_terminal_conditions(landing, scenario):
 
 
 def _evaluate(ctl, a, t, state):
-    t_eff = ctl.landing_time(t)
-    return ctl.problem.evaluate(a, t, state, t_eff, ctl._segments(t, t_eff),
-                                ctl.fixed_inputs())
+    return ctl.evaluate(a, t, state)
 
 
 def _jacobian_setup(landing, scenario):
@@ -148,3 +146,46 @@ def test_a_forced_solver_failure_is_survived_and_reported(landing, scenario):
     assert ctl.last_report.mode in ("SOLVED", "TRACKING", "NOT_CONVERGED")
     assert all(np.isfinite(v) for v in cmd2.values())
 
+
+
+@pytest.fixture(scope="module")
+def drop_case():
+    """The turbulent scenario without turbulence: a 200 kg ballast drop when the CV
+    descends through 40 m (a segment boundary at an event of the plan), cold-started."""
+    import dataclasses
+
+    sc = load_scenario("msg_configs/scenarios/turbulent_landing.yaml")
+    sc = dataclasses.replace(sc, wind=dataclasses.replace(sc.wind, turbulence="none"))
+    from airship_sim.simulation import AirshipSimulator
+
+    x0 = AirshipSimulator(sc).state
+    ctl = DTLandingController(sc, SynthesisConfig(planning_tol=1e-13))
+    ctl.commands(0.0, x0)
+    return ctl, x0
+
+
+def test_the_cold_start_with_a_ballast_drop_ahead_meets_the_terminal_conditions(drop_case):
+    ctl, x0 = drop_case
+    rep = ctl.reports[0]
+    assert rep.constraint_norm <= 1e-8, rep
+    path = ctl.predicted_path(0.0, x0)
+    assert path[:, 2].min() < 40.0  # the plan descends through the drop altitude
+
+
+def test_jacobian_through_a_ballast_drop_event_matches_central_differences(drop_case):
+    # the drop's time moves with A: the next segment's seeds carry -f+ dtau/dA
+    ctl, x0 = drop_case
+    a = ctl.a.copy()
+    ev = ctl.evaluate(a, 0.0, x0)
+    for j in range(a.size):
+        h = 1e-5
+        ap, am = a.copy(), a.copy()
+        ap[j] += h
+        am[j] -= h
+        ep, em = ctl.evaluate(ap, 0.0, x0), ctl.evaluate(am, 0.0, x0)
+        assert ep.ok and em.ok
+        fd = (ep.constraints - em.constraints) / (2 * h)
+        scale = max(float(np.max(np.abs(fd))), 1e-6)
+        assert np.max(np.abs(ev.constraint_jacobian[:, j] - fd)) <= 1e-6 * scale, j
+        fd_cost = (ep.cost - em.cost) / (2 * h)
+        assert ev.cost_gradient[j] == pytest.approx(fd_cost, rel=1e-6, abs=1e-9), j

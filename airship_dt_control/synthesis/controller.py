@@ -84,10 +84,14 @@ class SynthesisConfig:
     optimality_tol: float = 1e-3     # ||dL/dA||_inf at convergence [cost units]
     terminal_floor: float = 12.0     # s: horizon at which the touchdown time is frozen
     terminal_hold: float = 3.0       # s: last part of the horizon flown without re-solving
+    overrun_grace: float = 10.0      # s after T_eff with the program's final commands held
     regularisation: float = 1e-8
     max_step: float = 0.5            # largest change of a command in one step [rad or 1]
     line_search_trials: int = 6      # step halvings before an SQP iteration gives up
+    cold_start_homotopy: bool = True  # a drop ahead: solve without it first
     second_order_corrections: int = 2  # per trial step of an SQP line search
+    keep_hessian: bool = False
+    hessian_floor: float = 1e-6
     hessian_step: float = 1e-5       # of a command, for the difference Hessian of a cold start
     hard_ground_speed: bool = True   # ground speed 0 at T in S(A) = 0 (else a term of G)
     #: after the first cycle, one SQP step a cycle from the current state (a
@@ -102,6 +106,7 @@ class SynthesisConfig:
     #: excite large excursions of S (the model Hessian holds only the control
     #: and terminal terms of I, so the optimality part of the step is too long)
     rti_gradient_weight: float = 0.0
+    rti_anchor: bool = True          # real-time iterations drawn to the cold start's A
     tracking_tol: float = 1e-2       # ||S||_inf of a real-time iteration reported TRACKING
     resolve_period: float = 0.0      # s between re-solves (0: every control cycle);
     # between re-solves the current program is applied
@@ -147,18 +152,25 @@ class DTLandingController:
         base = MassProperties.from_config(self.vehicle).with_heaviness(
             scenario.initial.static_heaviness)
         self._props = base
-        self._params0 = dyn.pack_parameters(self.vehicle, base)
+        self._params0 = self._plan_parameters(base, scenario.initial.altitude)
         self._drop_time: float | None = None
+        self._drop_altitude: float | None = None
         self._params_after: FloatArray | None = None
         bd = scenario.ballast_drop
-        if bd is not None and bd.trigger == "time":
+        if bd is not None:
             tank = getattr(self.vehicle.ballast, bd.tank, None)
             if tank is not None:
-                frac = min(1.0, bd.mass / tank.mass)
-                after = drop_tank(base, tank, frac)
-                self._drop_time = bd.time
-                self._params_after = dyn.pack_parameters(self.vehicle, after)
+                after = drop_tank(base, tank, min(1.0, bd.mass / tank.mass))
+                if bd.trigger == "time":
+                    self._drop_time = bd.time
+                    self._params_after = self._plan_parameters(after,
+                                                               scenario.initial.altitude)
+                else:
+                    self._drop_altitude = bd.altitude
+                    self._params_after = self._plan_parameters(after, bd.altitude)
         self._dropped = False
+        self._ignore_drop = False  # True while a cold start solves without the drop
+        self._replan = False       # the touchdown time was overrun: solve afresh
         self.wind = (scenario.wind_config.mean_ug_mps, 0.0)
         self.a: FloatArray | None = None
         self.last_good: FloatArray | None = None
@@ -168,6 +180,7 @@ class DTLandingController:
         self._cycle = 0
         self._next_solve = -math.inf
         self._bfgs: FloatArray | None = None
+        self._a_ref: FloatArray | None = None  # the cold start's program (RTI anchor)
         self._t_term: float | None = None
         lim = scenario.actuator_limits
         #: the rear engine swivelled down (thrust up), within its range
@@ -191,15 +204,19 @@ class DTLandingController:
         begins ``terminal_floor`` seconds before it (or at once, if T is nearer):
         its touchdown time is then frozen (a receding horizon that kept moving
         would keep deferring the descent and hover above the ground). Overrunning
-        it without touchdown (a disturbance) starts a new terminal phase.
+        it without touchdown (a disturbance) by more than ``overrun_grace``
+        starts a new terminal phase, solved afresh; within the grace the commands
+        stay those of the program at T (the ship sinks on at about v_touchdown).
         """
         floor = self.config.terminal_floor
         if self._t_term is None:
             if t < self.t_land - floor:
                 return self.t_land
             self._t_term = max(self.t_land, t + floor)
-        elif t >= self._t_term:
+        elif t >= self._t_term + self.config.overrun_grace:
             self._t_term = t + floor
+            # a new problem (the program's time origin moved): solved afresh
+            self._replan = True
         return self._t_term
 
     def in_hold(self, t: float) -> bool:
@@ -214,7 +231,26 @@ class DTLandingController:
         return {"mu_rear_cmd": self._rear_down,
                 "ug0": self.wind[0], "wg0": self.wind[1]}
 
+    def _plan_parameters(self, props: MassProperties, altitude: float) -> FloatArray:
+        """The airship parameters of a planning segment, as the simulator sets them:
+        added masses at the segment's altitude [m], the scenario's actuator limits."""
+        p = dyn.pack_parameters(self.vehicle, props, segment_altitude=max(altitude, 0.0))
+        lim = self.scenario.actuator_limits
+        names = self.problem.model.param_names
+        for name, value in (("side_mu_min", lim.side_swivel_min),
+                            ("side_mu_max", lim.side_swivel_max),
+                            ("rear_mu_min", lim.rear_swivel_min),
+                            ("rear_mu_max", lim.rear_swivel_max),
+                            ("swivel_rate_limit", lim.swivel_rate),
+                            ("thrust_min", lim.lever_min), ("thrust_max", lim.lever_max),
+                            ("elevator_limit", lim.elevator)):
+            p[names.index(name)] = value
+        return p
+
     def _segments(self, t: float, t_eff: float) -> list[tuple[float, FloatArray]]:
+        """The time segments of the horizon [t, T_eff]: (start, parameters)."""
+        if self._ignore_drop:
+            return [(t, self._params0)]
         if self._dropped and self._params_after is not None:
             return [(t, self._params_after)]
         if self._drop_time is not None and self._params_after is not None:
@@ -223,6 +259,32 @@ class DTLandingController:
             if t >= self._drop_time:
                 return [(t, self._params_after)]
         return [(t, self._params0)]
+
+    def _drop_by_altitude(self) -> tuple[float, FloatArray] | None:
+        """The pending ballast drop by altitude: (CV altitude [m], parameters after)."""
+        if self._ignore_drop:
+            return None
+        if self._dropped or self._drop_altitude is None or self._params_after is None:
+            return None
+        return self._drop_altitude, self._params_after
+
+    def evaluate(self, a: FloatArray, t: float, state: FloatArray,
+                 with_path: bool = False) -> ProblemEvaluation:
+        """S(A), I(A) and their exact derivatives for program A from (t, state),
+        with this cycle's touchdown time, segments and ballast drop."""
+        t_eff = self.landing_time(t)
+        return self.problem.evaluate(a, t, state, t_eff, self._segments(t, t_eff),
+                                     self.fixed_inputs(),
+                                     drop_at_altitude=self._drop_by_altitude(),
+                                     with_path=with_path)
+
+    def _drop_ahead(self, t: float) -> bool:
+        """A ballast drop is still to come in the horizon."""
+        if self._dropped or self._params_after is None:
+            return False
+        if self._drop_altitude is not None:
+            return True
+        return self._drop_time is not None and t < self._drop_time < self.landing_time(t)
 
     def _initial_guess(self, state: FloatArray) -> FloatArray:
         lay = self.config.layout
@@ -283,11 +345,9 @@ class DTLandingController:
         rti = scheme == "rti"
         feasibility = scheme == "feasibility"
         t_eff = self.landing_time(t)
-        segs = self._segments(t, t_eff)
-        fixed = self.fixed_inputs()
         hc = self._control_hessian(t, t_eff)
         a = a0.copy()
-        ev = self.problem.evaluate(a, t, state, t_eff, segs, fixed)
+        ev = self.evaluate(a, t, state)
         n_eval = 1
         it = 0
         opt = math.inf
@@ -300,8 +360,10 @@ class DTLandingController:
             jac = ev.constraint_jacobian
             base = hc + ev.gn_hessian + cfg.regularisation * np.eye(n)
             if exact_hessian:
-                hess = self._lagrangian_hessian(ev, scale, t, state, t_eff, segs, fixed)
+                hess = self._lagrangian_hessian(ev, scale, t, state)
                 n_eval += n
+                if cfg.keep_hessian:
+                    self._bfgs = hess - base
             else:
                 hess = base + self._bfgs
             n_c = ev.constraints.size
@@ -310,7 +372,13 @@ class DTLandingController:
             kkt[:n, n:] = jac.T
             kkt[n:, :n] = jac
             g_w = cfg.rti_gradient_weight if rti else (0.0 if feasibility else 1.0)
-            rhs = -np.concatenate([g_w * ev.cost_gradient, ev.constraints])
+            grad = g_w * ev.cost_gradient
+            if rti and self._a_ref is not None and cfg.rti_anchor:
+                # toward the cold start's optimal program: the step is the projection
+                # of A_ref onto the linearised S(A) = 0 in the metric of the model
+                # Hessian (no drift of A over many disturbed cycles)
+                grad = grad + base @ (a - self._a_ref)
+            rhs = -np.concatenate([grad, ev.constraints])
             try:
                 sol = np.linalg.solve(kkt, rhs)
             except np.linalg.LinAlgError:
@@ -343,7 +411,7 @@ class DTLandingController:
             s_vec = np.zeros(n)
             for _ in range(cfg.line_search_trials):
                 s_vec = alpha * step
-                trial = self.problem.evaluate(a + s_vec, t, state, t_eff, segs, fixed)
+                trial = self.evaluate(a + s_vec, t, state)
                 n_eval += 1
                 # second-order corrections (against the Maratos effect: S is so
                 # curved that a good step's second-order violation outweighs its
@@ -359,7 +427,7 @@ class DTLandingController:
                     if _soc == cfg.second_order_corrections:
                         break
                     s_vec = s_vec + _least_norm_correction(hess, trial)
-                    trial = self.problem.evaluate(a + s_vec, t, state, t_eff, segs, fixed)
+                    trial = self.evaluate(a + s_vec, t, state)
                     n_eval += 1
                 if accepted:
                     break
@@ -375,10 +443,38 @@ class DTLandingController:
             ev = trial
         return a, ev, it, n_eval, opt
 
+    def _cold_start(self, t: float, x: FloatArray, a0: FloatArray
+                    ) -> tuple[FloatArray, ProblemEvaluation, int, int, float]:
+        """The first solve: onto S(A) = 0 (least-norm Newton steps), then SQP toward
+        the optimum, then back onto S(A) = 0 to the tolerance (the SQP's line search
+        trades a little feasibility for cost). With a ballast drop ahead, the
+        problem without the drop is solved first and its optimum starts the one
+        with it (a homotopy: the drop's step in mass and trim is large enough that
+        a start from the current commands alone may end in a poorer local optimum)."""
+        cfg = self.config
+        iters = n_eval = 0
+        stages = [True, False] if self._drop_ahead(t) and cfg.cold_start_homotopy else [False]
+        opt = math.inf
+        a = a0
+        ev: ProblemEvaluation | None = None
+        for without_drop in stages:
+            self._ignore_drop = without_drop
+            try:
+                for scheme, exact in (("feasibility", False), ("sqp", True),
+                                      ("feasibility", False)):
+                    a, ev, it_, ne_, opt_ = self._solve(t, x, a, cfg.first_max_iterations,
+                                                        scheme, exact_hessian=exact)
+                    iters, n_eval = iters + it_, n_eval + ne_
+                    if scheme == "sqp":
+                        opt = opt_
+            finally:
+                self._ignore_drop = False
+        assert ev is not None
+        self._a_ref = a.copy()
+        return a, ev, iters, n_eval, opt
+
     def _lagrangian_hessian(self, ev: ProblemEvaluation, scale: FloatArray, t: float,
-                            state: FloatArray, t_eff: float,
-                            segs: list[tuple[float, FloatArray]],
-                            fixed: dict[str, float]) -> FloatArray:
+                            state: FloatArray) -> FloatArray:
         """Hessian of L = I + lambda^T S by forward differences of the exact
         gradient dL/dA, lambda the least-squares multipliers at A; symmetrised,
         its eigenvalues floored so that it is positive definite."""
@@ -390,13 +486,13 @@ class DTLandingController:
         for j in range(n):
             da = np.zeros(n)
             da[j] = self.config.hessian_step / scale[j]
-            ej = self.problem.evaluate(ev.a + da, t, state, t_eff, segs, fixed)
+            ej = self.evaluate(ev.a + da, t, state)
             if not ej.ok:
                 raise FloatingPointError(f"Hessian column {j}: {ej.message}")
             hess[:, j] = (ej.cost_gradient + ej.constraint_jacobian.T @ lam - grad0) / da[j]
         hess = 0.5 * (hess + hess.T)
         w, v = np.linalg.eigh(hess)
-        floor = 1e-6 * max(float(np.max(np.abs(w))), 1e-12)
+        floor = self.config.hessian_floor * max(float(np.max(np.abs(w))), 1e-12)
         return (v * np.maximum(w, floor)) @ v.T
 
     def _bfgs_update(self, s: FloatArray, y: FloatArray, b: FloatArray) -> None:
@@ -425,8 +521,9 @@ class DTLandingController:
         t0 = time.perf_counter()
         self._cycle += 1
         t_eff = self.landing_time(t)
-        first = self.a is None
-        a0 = self._initial_guess(x) if self.a is None else self.a
+        first = self.a is None or self._replan
+        self._replan = False
+        a0 = self._initial_guess(x) if first or self.a is None else self.a
         mode = "SOLVED"
         message = ""
         try:
@@ -436,16 +533,7 @@ class DTLandingController:
                 raise ValueError("state is not finite")
             rti = not first and cfg.real_time_iteration
             if first:
-                # a cold start: onto S(A) = 0 first, then toward the optimum from there
-                a0, _, it0, ne0, _ = self._solve(t, x, a0, cfg.first_max_iterations,
-                                                 "feasibility")
-                a1, ev, it1, ne1, opt = self._solve(t, x, a0, cfg.first_max_iterations,
-                                                    exact_hessian=True)
-                # and back onto S(A) = 0 to the tolerance (the SQP's line search
-                # trades a little feasibility for cost)
-                a, ev, it2, ne2, _ = self._solve(t, x, a1, cfg.first_max_iterations,
-                                                 "feasibility")
-                iters, n_eval = it0 + it1 + it2, ne0 + ne1 + ne2
+                a, ev, iters, n_eval, opt = self._cold_start(t, x, a0)
             else:
                 a, ev, iters, n_eval, opt = self._solve(
                     t, x, a0, cfg.max_iterations, "rti" if rti else "sqp")
@@ -515,10 +603,7 @@ class DTLandingController:
         """The current program's predicted path: rows (t, x_E, altitude of the CV)."""
         if self.a is None:
             return np.zeros((0, 3))
-        t_eff = self.landing_time(t)
-        ev = self.problem.evaluate(self.a, t, np.asarray(state, dtype=float), t_eff,
-                                   self._segments(t, t_eff), self.fixed_inputs(),
-                                   with_path=True)
+        ev = self.evaluate(self.a, t, np.asarray(state, dtype=float), with_path=True)
         return ev.path
 
     def with_config(self, **changes: Any) -> DTLandingController:

@@ -19,7 +19,7 @@ continuous, mass properties stepped), gives x(T; A) and, by forward-mode
 derivatives carried on the spectra, dx(T)/dA exactly.
 
 Terminal conditions (eq. 12), hard:
-    h_gear(T) = 0               lowest gear point on the ground
+    h_gear(T) = -d_aim          lowest gear point on (just below) the ground
     dh/dt(T) = -v_touchdown     vertical speed near zero (a small sink so the
                                  closed loop does not hover above the ground)
     x_E(T) = x_target           at the set distance
@@ -51,6 +51,8 @@ FloatArray = NDArray[np.float64]
 CHANNELS = ("mu", "lever", "elevator", "rear_lever")
 #: terminal conditions S(A) = 0 (eq. 12): gear height, vertical speed, distance, pitch
 N_TERMINAL = 4
+#: level_altitude that disarms the ballast-drop event [m] (far below the ground)
+NO_LEVEL = -1.0e4
 
 
 @dataclass(frozen=True)
@@ -62,7 +64,11 @@ class ProgramLayout:
     hover, as the NT lands).
 
     ``t_ref`` [s] normalises the time to go; ``degrees`` per channel
-    (mu, lever, elevator).
+    (mu, lever, elevator, rear lever). One polynomial per channel spans the
+    segments of the horizon (a ballast drop included); the paper's programs
+    per segment, u_i(tau, A_i), with an offset per channel after a drop were
+    tried and converged to poorer programs (the offsets trade freely with the
+    polynomials).
     """
 
     degrees: tuple[int, ...] = (2, 2, 1, 1)
@@ -75,9 +81,10 @@ class ProgramLayout:
 
     @property
     def size(self) -> int:
-        return sum(d + 1 for d in self.degrees)
+        return len(self.names)
 
     def slices(self) -> dict[str, slice]:
+        """The polynomial coefficients of each channel in A."""
         out: dict[str, slice] = {}
         start = 0
         for c, deg in zip(CHANNELS, self.degrees, strict=True):
@@ -86,8 +93,9 @@ class ProgramLayout:
         return out
 
     def evaluate(self, a: FloatArray, t: float, t_land: float) -> dict[str, float]:
-        """The program's commands at time t (floats): mu [rad], lever [1], elevator [rad]."""
-        sigma = (t_land - t) / self.t_ref
+        """The program's commands at time t (floats): mu [rad], lever [1],
+        elevator [rad], rear lever [1]. After t_land they stay those at t_land."""
+        sigma = max(t_land - t, 0.0) / self.t_ref
         return {c: float(np.polynomial.polynomial.polyval(sigma, a[s]))
                 for c, s in self.slices().items()}
 
@@ -117,7 +125,7 @@ class SynthesisWeights:
     """
 
     lever: float = 1e-2
-    elevator: float = 1e-2
+    elevator: float = 1.0
     swivel_rate: float = 1e-1
     pitch_rate: float = 100.0
     sink: float = 1.0
@@ -126,6 +134,9 @@ class SynthesisWeights:
     terminal_ground_speed: float = 50.0
     terminal_pitch_rate: float = 2000.0
     touchdown_sink_rate: float = 0.05  # m/s, the v_touchdown of S(A) = 0
+    #: m: the gear aims this far below the ground at T, so that the contact comes
+    #: (about depth / v_touchdown seconds) before T rather than a near miss after it
+    touchdown_aim_depth: float = 0.1
 
     def running_inputs(self) -> dict[str, float]:
         """The running-cost weights as the synthesis model's inputs."""
@@ -173,7 +184,7 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
         return _MODEL_CACHE[key]
     slices = layout.slices()
     names = layout.names
-    inputs = ("t_land", *names, "mu_rear_cmd", "ug0", "wg0",
+    inputs = ("t_land", *names, "mu_rear_cmd", "ug0", "wg0", "level_altitude",
               *_WEIGHT_INPUTS)
     base_inputs = base.input_names
 
@@ -229,8 +240,12 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
                 + u.w_sink * hdot * hdot + u.w_acceleration * (du * du + dw * dw)
                 + u.w_limits * over]
 
+    # the ballast drop by altitude: the CV descending through level_altitude ends
+    # the segment (eq. 7), located on the series like any event
+    level = dt.Event("level", lambda t, x, u, p: -x.z_e - u.level_altitude,
+                     direction=-1, terminal=True)
     model = dt.Model(rhs, base.state_names, inputs, base.param_names, cost=cost,
-                     name="airship_landing_synthesis")
+                     events=(level,), name="airship_landing_synthesis")
     _MODEL_CACHE[key] = (model, names)
     return model, names
 
@@ -271,6 +286,17 @@ class LandingProblem:
         self._gear = [(float(vehicle.landing_gear.points[k][0]),
                        float(vehicle.landing_gear.points[k][1])) for k in range(n_gear)]
 
+    @staticmethod
+    def _derivatives(ta: dt.TaylorIntegrator, x: FloatArray, t: float) -> FloatArray:
+        """dx/dt and the running-cost integrand at (t, x) with the integrator's
+        current inputs and parameters (the compiled right-hand side)."""
+        k = ta._kernel
+        full = np.zeros(k.n_integrated)
+        full[:k.n_states] = x
+        out = np.zeros(k.n_integrated)
+        k.module._rhs_float(full, t, ta._up, out)
+        return out
+
     # -- geometry of the terminal conditions ------------------------------------------
     def _gear_height(self, x: FloatArray, params: FloatArray) -> tuple[float, FloatArray]:
         """Lowest gear height and its gradient in the state."""
@@ -305,31 +331,56 @@ class LandingProblem:
     # -- one evaluation ------------------------------------------------------------------
     def evaluate(self, a: FloatArray, t0: float, x0: FloatArray, t_land: float,
                  segments: Sequence[tuple[float, FloatArray]], fixed_inputs: dict[str, float],
-                 *, with_path: bool = False) -> ProblemEvaluation:
+                 *, drop_at_altitude: tuple[float, FloatArray] | None = None,
+                 with_path: bool = False) -> ProblemEvaluation:
         """S, I and derivatives for program A from state x0 at t0 to t_land.
 
         ``segments``: (start time, parameter vector) of each segment of the
         horizon, the first starting at t0 (eq. 7: the state is continuous across
-        boundaries, the parameters step).
+        boundaries, the parameters step), e.g. before and after a ballast drop
+        by time. ``drop_at_altitude``: (altitude of the CV [m],
+        parameters after) of a ballast drop when the CV descends through that
+        altitude: a segment boundary at an event whose time moves with A, so the
+        seeds of the next segment carry the move (dx/dA - f+ dtau/dA, and
+        -Phi+ dtau/dA for the cost).
         """
         m = self.model
         n_a = self.layout.size
+        i_coeff = np.asarray(self._i_coeff)
         inputs = np.zeros(m.n_inputs)
         inputs[m.input_names.index("t_land")] = t_land
-        inputs[self._i_coeff] = a
+        inputs[i_coeff] = a
         for k, v in {**self.weights.running_inputs(), **fixed_inputs}.items():
             inputs[m.input_names.index(k)] = v
+        i_level = m.input_names.index("level_altitude")
         n_u, n_p = m.n_inputs, m.n_params
         state_seed = np.zeros((m.n_states, n_a))
+        param_seed = np.zeros((n_u + n_p, n_a))
+        param_seed[i_coeff, np.arange(n_a)] = 1.0
         cost = 0.0
         cost_grad = np.zeros(n_a)
         x = np.array(x0, dtype=float)
         path: list[tuple[float, float, float]] | None = [] if with_path else None
         n_steps = 0
+        pending = drop_at_altitude
         bounds = [s[0] for s in segments[1:]] + [t_land]
-        for (t_start, params), t_end in zip(segments, bounds, strict=True):
+        legs = [(t_s, t_e, prm) for (t_s, prm), t_e in zip(segments, bounds, strict=True)]
+        ix, iz = m.state_names.index("x_e"), m.state_names.index("z_e")
+
+        def failed(why: str) -> ProblemEvaluation:
+            return ProblemEvaluation(a=a, ok=False, constraints=np.full(self.n_terminal, np.nan),
+                                     constraint_jacobian=np.zeros((self.n_terminal, n_a)),
+                                     cost=math.inf, cost_gradient=np.zeros(n_a),
+                                     gn_hessian=np.zeros((n_a, n_a)), final_state=x,
+                                     n_steps=n_steps, message=why)
+
+        k_leg = 0
+        while k_leg < len(legs):
+            t_start, t_end, params = legs[k_leg]
+            k_leg += 1
             if t_end <= t_start:
                 continue
+            inputs[i_level] = NO_LEVEL if pending is None else pending[0]
             if self._ta is None:
                 self._ta = dt.TaylorIntegrator(m, x, time=t_start, inputs=inputs,
                                                params=params, tol=self.tol)
@@ -338,39 +389,46 @@ class LandingProblem:
             ta.time = t_start
             ta.inputs = inputs
             ta.params = params
-            param_seed = np.zeros((n_u + n_p, n_a))
-            param_seed[self._i_coeff, np.arange(n_a)] = 1.0
             sens = dt.Sensitivity(state_seed=state_seed, param_seed=param_seed)
             if with_path:
                 grid = np.linspace(t_start, t_end, max(3, int((t_end - t_start) / 2.0)))
                 res = ta.propagate_grid(grid, sensitivities=sens, max_steps=self.max_steps)
                 assert res.grid_states is not None and path is not None
-                ix, iz = m.state_names.index("x_e"), m.state_names.index("z_e")
-                path.extend((t, g[ix], -g[iz]) for t, g in zip(grid, res.grid_states,
+                done = grid <= res.time
+                path.extend((t, g[ix], -g[iz]) for t, g in zip(grid[done],
+                                                                res.grid_states[done],
                                                                 strict=True))
             else:
                 res = ta.propagate_until(t_end, sensitivities=sens, max_steps=self.max_steps)
             n_steps += res.n_steps
-            if res.outcome is not dt.Outcome.TIME_LIMIT or res.jacobian is None:
-                return ProblemEvaluation(a=a, ok=False,
-                                         constraints=np.full(self.n_terminal, np.nan),
-                                         constraint_jacobian=np.zeros((self.n_terminal,
-                                                                       n_a)),
-                                         cost=math.inf, cost_gradient=np.zeros(n_a),
-                                         gn_hessian=np.zeros((n_a, n_a)), final_state=x,
-                                         n_steps=n_steps,
-                                         message=f"planning propagation ended {res.outcome.name}")
+            dropped = res.outcome is dt.Outcome.TERMINAL_EVENT and pending is not None
+            if not (res.outcome is dt.Outcome.TIME_LIMIT or dropped) or res.jacobian is None:
+                return failed(f"planning propagation ended {res.outcome.name}")
             x = res.state
             state_seed = res.jacobian
             cost += float(res.cost[0])
             assert res.cost_jacobian is not None
             cost_grad += res.cost_jacobian[0]
+            if dropped:
+                assert pending is not None and res.event_time_gradient is not None
+                t_drop, params_after = res.time, pending[1]
+                pending = None
+                inputs[i_level] = NO_LEVEL
+                ta.inputs = inputs
+                ta.params = params_after
+                f_after = self._derivatives(ta, x, t_drop)
+                dtau = res.event_time_gradient
+                state_seed = state_seed - np.outer(f_after[:m.n_states], dtau)
+                cost_grad -= f_after[m.n_states] * dtau
+                legs.insert(k_leg, (t_drop, t_end, params_after))
+                legs[k_leg + 1:] = [(ts, te, params_after) for ts, te, _ in legs[k_leg + 1:]]
         jx = state_seed  # dx(T)/dA
         p_last = segments[-1][1]
         h, g_h = self._gear_height(x, p_last)
         hdot, g_hdot, vg, g_vg = self._kinematics(x)
         ix, ith, iq = (m.state_names.index(n) for n in ("x_e", "theta", "q"))
-        s_vec = np.array([h, hdot + self.weights.touchdown_sink_rate, x[ix] - self.x_target,
+        s_vec = np.array([h + self.weights.touchdown_aim_depth,
+                          hdot + self.weights.touchdown_sink_rate, x[ix] - self.x_target,
                           x[ith]])
         g_x = np.zeros(x.size)
         g_x[ix] = 1.0
@@ -390,11 +448,10 @@ class LandingProblem:
             r = np.append(r, math.sqrt(w.terminal_ground_speed) * vg)
             jr = np.vstack([jr, math.sqrt(w.terminal_ground_speed) * (g_vg @ jx)])
         cost_total = cost + 0.5 * float(r @ r)
-        grad_total = cost_grad + jr.T @ r
         return ProblemEvaluation(
             a=a, ok=bool(np.all(np.isfinite(s_vec)) and math.isfinite(cost_total)),
             constraints=s_vec, constraint_jacobian=js, cost=cost_total,
-            cost_gradient=grad_total, gn_hessian=jr.T @ jr, final_state=x,
+            cost_gradient=cost_grad + jr.T @ r, gn_hessian=jr.T @ jr, final_state=x,
             path=np.array(path) if path else np.zeros((0, 3)), n_steps=n_steps)
 
 
