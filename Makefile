@@ -12,7 +12,7 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
 export ROS_DOMAIN_ID ?= $(shell echo $$(( $$$$ % 90 + 5 )))
 export PYTHONDONTWRITEBYTECODE ?=
 
-.PHONY: run landing test test-fast lint bench venv clean
+.PHONY: run landing figures test test-fast lint bench venv clean
 
 venv: $(STAMP)
 
@@ -28,6 +28,10 @@ run: $(STAMP)
 # the ROS main job (simulator, controller, recorder as processes); see README "State"
 landing: $(STAMP)
 	$(VENV)/bin/run_landing $(ARGS)
+
+# the paper's figure: mu = 0, mu = 90 deg, mu_AUT and the full DT synthesis (figures/)
+figures: $(STAMP)
+	$(VENV)/bin/paper_figure --out figures
 
 lint: $(STAMP)
 	$(PY) -m ruff check airship_dt_control airship_sim test bench

@@ -38,6 +38,7 @@ setup(
             "run_landing = airship_dt_control.ros.run_landing:main",
             "replay_check = airship_dt_control.ros.replay_check:main",
             "landing_campaign = airship_dt_control.campaign:main",
+            "paper_figure = airship_dt_control.paper_figure:main",
         ],
     },
 )

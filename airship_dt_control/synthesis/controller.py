@@ -94,6 +94,7 @@ class SynthesisConfig:
     hessian_floor: float = 1e-6
     hessian_step: float = 1e-5       # of a command, for the difference Hessian of a cold start
     hard_ground_speed: bool = True   # ground speed 0 at T in S(A) = 0 (else a term of G)
+    level_pitch: bool = True         # pitch 0 at T in S(A) = 0 (needs a pitch control)
     #: after the first cycle, one SQP step a cycle from the current state (a
     #: real-time iteration: the next cycle's evaluation checks it) instead of
     #: iterating each cycle to convergence with a line search
@@ -147,7 +148,9 @@ class DTLandingController:
         self.vehicle = scenario.vehicle
         self.problem = LandingProblem(self.vehicle, self.config.layout, self.config.weights,
                                       scenario.landing.target_distance,
-                                      tol=self.config.planning_tol)
+                                      tol=self.config.planning_tol,
+                                      hard_ground_speed=self.config.hard_ground_speed,
+                                      level_pitch=self.config.level_pitch)
         self.t_land = float(scenario.landing.landing_time)
         base = MassProperties.from_config(self.vehicle).with_heaviness(
             scenario.initial.static_heaviness)
@@ -291,8 +294,9 @@ class DTLandingController:
         a = np.zeros(lay.size)
         sl = lay.slices()
         names = dyn.STATE_NAMES
-        a[sl["mu"].start] = state[names.index("mu_side")]
-        a[sl["lever"].start] = state[names.index("lever_side")]
+        for c, state_name in (("mu", "mu_side"), ("lever", "lever_side")):
+            if sl[c].stop > sl[c].start:
+                a[sl[c].start] = state[names.index(state_name)]
         return a
 
     def _control_hessian(self, t: float, t_eff: float) -> FloatArray:

@@ -64,7 +64,8 @@ class ProgramLayout:
     hover, as the NT lands).
 
     ``t_ref`` [s] normalises the time to go; ``degrees`` per channel
-    (mu, lever, elevator, rear lever). One polynomial per channel spans the
+    (mu, lever, elevator, rear lever); a degree of -1 fixes the channel at 0
+    (the paper's variants with the elevator fixed). One polynomial per channel spans the
     segments of the horizon (a ballast drop included); the paper's programs
     per segment, u_i(tau, A_i), with an offset per channel after a drop were
     tried and converged to poorer programs (the offsets trade freely with the
@@ -73,6 +74,17 @@ class ProgramLayout:
 
     degrees: tuple[int, ...] = (2, 2, 1, 1)
     t_ref: float = 60.0
+
+    def __post_init__(self) -> None:
+        if len(self.degrees) != len(CHANNELS) or any(
+                not isinstance(d, int) or d < -1 for d in self.degrees):
+            raise ValueError(f"degrees must be {len(CHANNELS)} integers >= -1 (one per "
+                             f"channel {CHANNELS}), got {self.degrees!r}")
+        if self.degrees[0] < 0:
+            raise ValueError("the side swivel mu cannot be fixed (degree -1): it carries "
+                             "the thrust vector of every variant")
+        if not (math.isfinite(self.t_ref) and self.t_ref > 0.0):
+            raise ValueError(f"t_ref must be finite and > 0 s, got {self.t_ref!r}")
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -96,14 +108,17 @@ class ProgramLayout:
         """The program's commands at time t (floats): mu [rad], lever [1],
         elevator [rad], rear lever [1]. After t_land they stay those at t_land."""
         sigma = max(t_land - t, 0.0) / self.t_ref
-        return {c: float(np.polynomial.polynomial.polyval(sigma, a[s]))
-                for c, s in self.slices().items()}
+        return {c: float(np.polynomial.polynomial.polyval(sigma, a[s])) if s.stop > s.start
+                else 0.0 for c, s in self.slices().items()}
 
     def rates(self, a: FloatArray, t: float, t_land: float) -> dict[str, float]:
         """d/dt of the commands at time t (sigma decreases at 1/t_ref)."""
         sigma = (t_land - t) / self.t_ref
         out = {}
         for c, s in self.slices().items():
+            if s.stop - s.start < 2:
+                out[c] = 0.0
+                continue
             der = np.polynomial.polynomial.polyder(a[s])
             out[c] = -float(np.polynomial.polynomial.polyval(sigma, der)) / self.t_ref
         return out
@@ -190,6 +205,8 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
 
     def program(u: dt.Vars, c: str, sigma: Any) -> Any:
         coeffs = [u[n] for n in names[slices[c]]]
+        if not coeffs:
+            return 0.0 * sigma  # a fixed channel
         acc = coeffs[-1]
         for a in reversed(coeffs[:-1]):
             acc = acc * sigma + a
@@ -197,7 +214,7 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
 
     def program_rate(u: dt.Vars, c: str, sigma: Any) -> Any:
         coeffs = [u[n] for n in names[slices[c]]]
-        if len(coeffs) == 1:
+        if len(coeffs) <= 1:
             return 0.0 * sigma
         acc = coeffs[-1] * (len(coeffs) - 1)
         for j in range(len(coeffs) - 2, 0, -1):
@@ -267,11 +284,15 @@ class LandingProblem:
 
     def __init__(self, vehicle: VehicleConfig, layout: ProgramLayout,
                  weights: SynthesisWeights, x_target: float, tol: float = 1e-9,
-                 hard_ground_speed: bool = True) -> None:
+                 hard_ground_speed: bool = True, level_pitch: bool = True) -> None:
         self.vehicle = vehicle
         #: ground speed zero at touchdown as a terminal condition (else a soft term of G)
         self.hard_ground_speed = hard_ground_speed
-        self.n_terminal = N_TERMINAL + (1 if hard_ground_speed else 0)
+        #: pitch level at touchdown as a terminal condition (without a pitch control,
+        #: elevator and rear engine fixed, the pitch is left free)
+        self.level_pitch = level_pitch
+        self.n_terminal = N_TERMINAL + (1 if hard_ground_speed else 0) - (0 if level_pitch
+                                                                           else 1)
         self.layout = layout
         self.weights = weights
         self.x_target = float(x_target)
@@ -435,6 +456,8 @@ class LandingProblem:
         g_th = np.zeros(x.size)
         g_th[ith] = 1.0
         js = np.vstack([g_h @ jx, g_hdot @ jx, g_x @ jx, g_th @ jx])
+        if not self.level_pitch:
+            s_vec, js = s_vec[:3], js[:3]
         # terminal soft part G (Gauss-Newton)
         w = self.weights
         e_q = np.zeros(x.size)
