@@ -9,7 +9,11 @@ forms of MODEL.md, without alpha itself:
     Q cos a |cos a| = rho/2 u_r|u_r|,
     Q sin 2a sin(a/2) = rho u_r (V - u_r) cos(a/2)     [sin a sin(a/2) = (1 - cos a) cos(a/2)]
 
-so only sign_square (x|x|, its sign change an event) and one sqrt appear.
+so only sign_square (x|x|, its sign change an event) and one sqrt appear. The
+functions return the forces per unit air density (every aerodynamic force is
+proportional to rho): the right-hand side multiplies their sums by rho once, and
+constant factors are grouped so that they are computed once per call, not per
+step and order (a leaner DT graph for the same equations).
 The viscous cross-flow is applied over the whole hull (not only aft of x0 as
 in the original method) with a few Gauss-Legendre stations, so that the hull
 has heave and pitch damping at zero airspeed.
@@ -65,46 +69,53 @@ def crossflow_stations(hull: HullConfig) -> tuple[tuple[float, ...], tuple[float
     return arms, areas
 
 
-def hull_potential_and_axial(rho: Any, u_r: Any, w_r: Any, airspeed: Any, cos_half_alpha: Any,
+def hull_potential_and_axial(u_r: Any, w_r: Any, airspeed: Any, cos_half_alpha: Any,
                              axial_drag_area: Any, k21_i1: Any,
                              k21_i3: Any) -> tuple[Any, Any, Any]:
-    """Axial drag and potential (Munk-type) terms of the hull: (X [N], Z [N], M [N m]).
+    """Axial drag and potential (Munk-type) terms of the hull per unit air density:
+    (X / rho [N m^3/kg], Z / rho, M / rho [N m^4/kg]).
 
     X_a = Q [-C_D0 V^(2/3) cos a|cos a| + (k2 - k1) I1 sin 2a sin(a/2)]
     Z_a = -Q (k2 - k1) I1 sin 2a cos(a/2),  M_a = Q (k2 - k1) I3 sin 2a cos(a/2)
     with axial_drag_area = C_D0 V_env^(2/3) [m^2], k21_i1 = (k2 - k1) I1 [m^2],
-    k21_i3 = (k2 - k1) I3 [m^3].
+    k21_i3 = (k2 - k1) I3 [m^3]. The density is a common factor of every
+    aerodynamic force: the caller multiplies the sum of them by rho once (in the
+    DT graph one product instead of one per term).
     """
-    uw = rho * u_r * w_r * cos_half_alpha
-    x_a = (-0.5 * rho * axial_drag_area * f.sign_square(u_r)
-           + rho * k21_i1 * u_r * (airspeed - u_r) * cos_half_alpha)
+    u_cha = u_r * cos_half_alpha
+    uw = u_cha * w_r  # u_r w_r cos(a/2) = Q sin 2a cos(a/2) / rho
+    x_a = (-0.5 * axial_drag_area) * f.sign_square(u_r) + k21_i1 * (u_cha * (airspeed - u_r))
     return x_a, -k21_i1 * uw, k21_i3 * uw
 
 
-def hull_crossflow(rho: Any, w_r: Any, q: Any, arms: Any, areas: Any) -> tuple[Any, Any]:
-    """Viscous cross-flow over the whole hull: (Z [N], M [N m]).
+def hull_crossflow(w_r: Any, q: Any, arms: Any, areas: Any) -> tuple[Any, Any]:
+    """Viscous cross-flow over the whole hull per unit air density: (Z / rho, M / rho).
 
     dZ_k = -rho/2 a_k w_l|w_l|, w_l = w_r - q xi_k (local normal velocity at arm
-    xi_k forward of the CV); M = sum_k xi_k (-dZ_k).
+    xi_k forward of the CV); M = sum_k xi_k (-dZ_k). Written as
+    Z / rho = sum_k (-a_k / 2) w_l|w_l| and M / rho = sum_k (xi_k a_k / 2) w_l|w_l|
+    (the weights are constants of the call: one switch, the sign of w_l, per station,
+    and no product with a time-varying factor).
     """
-    z_total: Any = 0.0
-    m_total: Any = 0.0
+    s_z: Any = 0.0
+    s_m: Any = 0.0
     for xi, area in zip(arms, areas, strict=True):
-        dz = -0.5 * rho * area * f.sign_square(w_r - q * xi)
-        z_total = z_total + dz
-        m_total = m_total - xi * dz
-    return z_total, m_total
+        sq = f.sign_square(w_r - q * xi)
+        s_z = s_z + (-0.5 * area) * sq
+        s_m = s_m + (0.5 * xi * area) * sq
+    return s_z, s_m
 
 
-def fin_forces(rho: Any, u_r: Any, w_r: Any, q: Any, elevator: Any, lift_slope_area: Any,
+def fin_forces(u_r: Any, w_r: Any, q: Any, elevator: Any, lift_slope_area: Any,
                crossflow_drag_area: Any, arm: Any, elevator_effectiveness: Any) -> tuple[Any, Any]:
-    """Fins and elevator at their local velocity: (Z_f [N], M_f [N m]).
+    """Fins and elevator at their local velocity per unit air density: (Z_f / rho, M_f / rho).
 
     w_f = w_r + q l_f (fin at l_f aft of the CV: pitch damping),
     Z_f = -rho/2 [(C_La S eta)_f u_r w_f + C_DC,f S_f w_f|w_f|] - rho/2 (C_Ld S)_e u_r|u_r| de,
     M_f = l_f Z_f.  de > 0: trailing edge down, nose down.
     """
     w_f = w_r + q * arm
-    z_f = -0.5 * rho * (lift_slope_area * u_r * w_f + crossflow_drag_area * f.sign_square(w_f)
-                        + elevator_effectiveness * f.sign_square(u_r) * elevator)
+    z_f = ((-0.5 * lift_slope_area) * (u_r * w_f)
+           + (-0.5 * crossflow_drag_area) * f.sign_square(w_f)
+           + (-0.5 * elevator_effectiveness * elevator) * f.sign_square(u_r))
     return z_f, arm * z_f

@@ -23,7 +23,8 @@ import numpy as np
 
 from .config import Table
 
-__all__ = ["fit_thrust_polynomial", "polynomial", "thrust_forces"]
+__all__ = ["fit_thrust_polynomial", "polynomial", "polynomial_with_square",
+           "thrust_forces"]
 
 
 def fit_thrust_polynomial(thrust_table: Table, degree: int) -> tuple[float, ...]:
@@ -42,12 +43,28 @@ def polynomial(coefficients: Any, x: Any) -> Any:
     return result
 
 
+def polynomial_with_square(coefficients: Any, x: Any, x_squared: Any) -> Any:
+    """c0 + c1 x + c2 x^2 + ... given x and x^2 (float or traced): the even and odd
+    parts by Horner's rule in x^2, E(x^2) + x O(x^2). Where x^2 is at hand anyway
+    (the airspeed's square is the argument of its sqrt), a quadratic needs no product
+    of time-varying values at all, a cubic one instead of three."""
+    coeffs = list(coefficients)
+    even = polynomial(coeffs[0::2], x_squared)
+    odd = coeffs[1::2]
+    return even if not odd else even + x * polynomial(odd, x_squared)
+
+
 def thrust_forces(side_thrust: Any, cos_mu_s: Any, sin_mu_s: Any, rear_thrust: Any,
                   cos_mu_r: Any, sin_mu_r: Any, x_s: Any, z_s: Any, x_r: Any,
                   z_r: Any) -> tuple[Any, Any, Any]:
-    """(X_T [N], Z_T [N], M_T [N m]) of the side pair and the rear engine (body FRD, CV)."""
-    x_t = side_thrust * cos_mu_s + rear_thrust * cos_mu_r
-    z_t = -side_thrust * sin_mu_s - rear_thrust * sin_mu_r
-    m_t = (side_thrust * (z_s * cos_mu_s + x_s * sin_mu_s)
-           + rear_thrust * (z_r * cos_mu_r + x_r * sin_mu_r))
+    """(X_T [N], Z_T [N], M_T [N m]) of the side pair and the rear engine (body FRD, CV).
+
+    The moment reuses the four thrust components:
+    M_T = z_s (T_s cos mu_s) + x_s (T_s sin mu_s) + z_r (T_r cos mu_r) + x_r (T_r sin mu_r).
+    """
+    xs_t, zs_t = side_thrust * cos_mu_s, side_thrust * sin_mu_s
+    xr_t, zr_t = rear_thrust * cos_mu_r, rear_thrust * sin_mu_r
+    x_t = xs_t + xr_t
+    z_t = -(zs_t + zr_t)
+    m_t = (z_s * xs_t + x_s * zs_t) + (z_r * xr_t + x_r * zr_t)
     return x_t, z_t, m_t

@@ -104,11 +104,15 @@ def airship_model(vehicle: VehicleConfig) -> dt.Model:
 
     The graph depends only on the numbers of Gauss stations, thrust-fit coefficients and
     gear points; every vehicle number is a parameter, so all scenarios share the kernel.
+    It is built without the model's command clamps (``command_limits=False``): the
+    simulator clips every held command to the scenario's limits (:meth:`AirshipSimulator.
+    advance`), the same values it packs into the parameters, so those clamps would be the
+    identity, tested by the engine on every step all the same.
     """
     key = (vehicle.hull.crossflow_gauss_points, vehicle.propulsion.thrust_fit_degree + 1,
            len(vehicle.landing_gear.points))
     if key not in _MODELS:
-        _MODELS[key] = build_airship_model(vehicle)
+        _MODELS[key] = build_airship_model(vehicle, command_limits=False)
     return _MODELS[key]
 
 
@@ -283,9 +287,10 @@ class _Backend(abc.ABC):
 
 class _DTBackend(_Backend):
     """The DT engine. The ballast-drop altitude is the model's terminal event ``level``
-    (input level_altitude, set by the simulator) and touchdown its event ``touchdown``:
-    both are located on the step's Taylor polynomial inside the compiled propagation,
-    so a leg is one engine call however long it is."""
+    (input level_altitude, set by the simulator) and touchdown its events ``touchdown_k``
+    (one per gear point, the first of them the lowest point): all are located on the
+    step's Taylor polynomial inside the compiled propagation, so a leg is one engine call
+    however long it is."""
 
     def __init__(self, model: dt.Model, gear: tuple[tuple[int, int], ...], tol: float) -> None:
         super().__init__(model, gear)
@@ -316,7 +321,7 @@ class _DTBackend(_Backend):
             raise RuntimeError(f"DT propagation failed at t = {res.time!r}: {res.outcome.name}")
         stop: str | None = None
         if res.outcome is dt.Outcome.TERMINAL_EVENT:
-            stop = "touchdown" if res.terminal_event == "touchdown" else "altitude"
+            stop = "altitude" if res.terminal_event == "level" else "touchdown"
         self._x_last = res.state
         return _Leg(res.state, res.time, stop, res.n_steps)
 
@@ -447,6 +452,7 @@ class AirshipSimulator:
             self._backend = _RK4Backend(self.model, gear, rk4_step)
         else:
             self._backend = _DOPBackend(self.model, gear, rtol, atol, dop853_rhs)
+        self._initial: tuple[FloatArray, MassProperties, FloatArray, float] | None = None
         self.reset()
 
     # -- set-up ----------------------------------------------------------------------------
@@ -485,13 +491,18 @@ class AirshipSimulator:
     def reset(self) -> SimStep:
         """Back to t = 0 with the scenario's initial state, loading and a fresh wind."""
         sc = self.scenario
+        if self._initial is None:  # the scenario's start, computed once
+            mass = MassProperties.from_config(self.vehicle).with_heaviness(
+                sc.initial.static_heaviness)
+            self._initial = (self.initial_state(), mass,
+                             self._params(mass, sc.initial.altitude),
+                             sc.wind_config.mean_ug_mps)
+        state0, self.mass, params0, mean_ug = self._initial
         self.time = 0.0
-        self.state = self.initial_state()
-        self.mass = MassProperties.from_config(self.vehicle).with_heaviness(
-            sc.initial.static_heaviness)
-        self.params = self._params(self.mass, sc.initial.altitude)
-        self.wind = WindModel(sc.wind_config, analytic_gusts=True)
-        self._wind_now = (sc.wind_config.mean_ug_mps, 0.0)
+        self.state = state0.copy()
+        self.params = params0.copy()
+        self._wind: WindModel | None = None  # a fresh wind, built on first use (wind)
+        self._wind_now = (mean_ug, 0.0)
         self.ballast_dropped = sc.ballast_drop is None
         self.outcome = "running"
         self.tick = 0
@@ -499,6 +510,15 @@ class AirshipSimulator:
         self.schedule: list[tuple[float, float, FloatArray]] = []
         return SimStep(self.time, self.state.copy(), self.outcome, (), Command(), None,
                        LimitStatus(), 0)
+
+    @property
+    def wind(self) -> WindModel:
+        """The run's wind model (fresh after :meth:`reset`; built when first needed, so a
+        :meth:`replay`, which takes its inputs from the recorded schedule, never pays for
+        the turbulence generator's set-up)."""
+        if self._wind is None:
+            self._wind = WindModel(self.scenario.wind_config, analytic_gusts=True)
+        return self._wind
 
     # -- per tick ---------------------------------------------------------------------------
     def airspeed(self, x: FloatArray | None = None) -> float:

@@ -11,7 +11,11 @@ timed (best of several repeats). Each method is timed at the cheapest setting th
 reaches the accuracy level, measured on the final state as
 max_i |x_i - x_ref,i| / max(|x_ref,i|, 1):
 
-* DT: the loosest tolerance of 1e-6 ... 1e-15 that reaches the level;
+* DT: the loosest tolerance that reaches the level, over one tolerance per Taylor order
+  (tol = e^(-2 (p - 1)), p = 8 ... 19): with the Jorba-Zou rule the tolerance sets only
+  the order (the step follows from the series), so this scans every setting the DT has,
+  as the bisection scans the RK4 step (a grid of decades skipped some orders: 1e-13
+  gives order 16, 1e-14 order 18);
 * RK4: the largest fixed step (bisection) that reaches the level;
 * DOP853: rtol = atol = 1e-12 (its error is reported beside it).
 
@@ -36,22 +40,48 @@ The runs
   ticks at its 1 s sample interval on every integrator alike, which caps the DT step
   at 1 s (far below its natural step) and adds the per-tick call overhead, so the DT
   lead is smaller there. Both are reported so that neither hides the other.
+
+Where the DT time goes (headline run, measured 2026-12-12)
+-----------------------------------------------------------
+* Steps: about 157 for every order from 12 up (158 at p = 12, 157 at p = 17), so the
+  step is set by the solution's own radius of convergence, not by the order: the
+  quadratic cross-flow drag (heave damping, w|w|) makes the heave equation Riccati-like,
+  with a pole some 30 s away in complex time, and the Jorba-Zou step is that radius /
+  e^2 (about 3.8 s). Lower orders only shorten the step (p = 11: 215 steps); the
+  steps cut short are the 7 tick ends, 2 terminal events and 5 switches (drag sign
+  changes at Gauss stations, the swivel entering its rate limit).
+* Cost per step: each time-varying node of the graph costs about as much per Taylor
+  order as in one float evaluation (the recurrences are overhead-bound: the products'
+  convolutions are a minor part even at order 20), so a DT step costs about p + 4
+  RK4 right-hand-side evaluations (jet p + 1 orders, switch and event tests, the
+  series sums, per-call work): printed below as "one DT step costs ... RK4 rhs
+  evaluations".
+* So the ratio is about (RK4 evaluations per DT step) / (DT step cost): at 1e-8 RK4
+  steps 0.25 s (58 evaluations per DT step) against about 16 for a DT step at order 12
+  (about 3.6x); at 1e-12 RK4 steps 0.024 s (611 evaluations per DT step) against about
+  24 at order 17 (about 25x). On this shared two-core machine the RK4 runs (up to 60
+  ms) suffer more from other load than the short DT runs, which inflates the ratios
+  under load (up to 35x at 1e-12 seen); the in-process cost per step is the stable
+  figure.
 """
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
+from airship_dt_control.dt import taylor_order
 from airship_sim.scenario import Scenario, load_scenario, scenario_dir
 from airship_sim.simulation import AirshipSimulator, open_loop_controller, tick_times
 
 __all__ = ["bench_landing", "bench_run"]
 
-_DT_TOLS = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15)
+#: one tolerance per Taylor order p = 8 ... 19, loosest first (taylor_order(tol) == p)
+_DT_TOLS = tuple(math.exp(-2.0 * (p - 1) + 1e-6) for p in range(8, 20))
 
 
 def _best(fn: Callable[[], Any], repeats: int) -> float:
@@ -125,11 +155,13 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
         return span / hi, err(x, ref), _best(fn, repeats), n
 
     tol8, e_dt8, t_dt8, n_dt8 = dt_for(1e-8, x_dop13)
-    rows.append((f"DT tol {tol8:g} (1e-8 vs DOP853)", e_dt8, t_dt8, n_dt8))
+    rows.append((f"DT tol {tol8:.3g} p={taylor_order(tol8)} (1e-8 vs DOP853)", e_dt8, t_dt8,
+                 n_dt8))
     h8, e_rk8, t_rk8, n_rk8 = rk4_for(1e-8, x_dop13)
     rows.append((f"RK4 h = {h8:.4g} s (1e-8 vs DOP853)", e_rk8, t_rk8, n_rk8))
     tol12, e_dt12, t_dt12, n_dt12 = dt_for(1e-12, x_hi)
-    rows.append((f"DT tol {tol12:g} (1e-12 vs DT 1e-16)", e_dt12, t_dt12, n_dt12))
+    rows.append((f"DT tol {tol12:.3g} p={taylor_order(tol12)} (1e-12 vs DT 1e-16)", e_dt12,
+                 t_dt12, n_dt12))
     h12, e_rk12, t_rk12, n_rk12 = rk4_for(1e-12, x_hi)
     rows.append((f"RK4 h = {h12:.4g} s (1e-12 vs DT 1e-16)", e_rk12, t_rk12, n_rk12))
     x_rk_fine, _ = run("rk4", rk4_step=h12 / 4.0)()
@@ -148,10 +180,18 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
               f"references: DOP853 1e-13 and DT 1e-16 ({n_hi} steps) differ by "
               f"{err(x_hi, x_dop13):.1e}; RK4 h = {h12 / 4:.4g} s differs from DT 1e-16 by "
               f"{err(x_rk_fine, x_hi):.1e}")
-        print(f"  {'integrator':40s} {'final-state error':>18s} {'time [ms]':>10s} "
+        print(f"  {'integrator':44s} {'final-state error':>18s} {'time [ms]':>10s} "
               f"{'steps/nfev':>10s}")
         for name, e, t, n in rows:
-            print(f"  {name:40s} {e:18.2e} {1e3 * t:10.2f} {n:10d}")
+            print(f"  {name:44s} {e:18.2e} {1e3 * t:10.2f} {n:10d}")
+        # the cost of one DT step in RK4 right-hand-side evaluations (4 per RK4 step, at
+        # the RK4 run's own time per evaluation), and the ratio that the step counts and
+        # this cost give
+        for level, t_dt, n_dt, t_rk, n_rk in (("1e-8", t_dt8, n_dt8, t_rk8, n_rk8),
+                                              ("1e-12", t_dt12, n_dt12, t_rk12, n_rk12)):
+            per_step = (t_dt / n_dt) / (t_rk / (4 * n_rk))
+            print(f"  at {level}: one DT step costs {per_step:.1f} RK4 rhs evaluations; "
+                  f"RK4 takes {4 * n_rk / n_dt:.0f} evaluations per DT step")
         for key, v in out.items():
             print(f"  {key:30s} {v:8.2f}")
     return out

@@ -58,8 +58,8 @@ def test_trace_and_float_evaluation_agree(vehicle: VehicleConfig, model: dt.Mode
     traced = model.trace()
     assert traced.n_states == len(STATE_NAMES) == 10
     assert traced.n_params == len(INPUT_NAMES) + len(parameter_names(vehicle))
-    assert len(traced.event_nodes) == 2 and len(traced.switch_nodes) > 0
-    assert [e.name for e in model.events] == ["touchdown", "level"]
+    assert len(traced.event_nodes) == 3 and len(traced.switch_nodes) > 0
+    assert [e.name for e in model.events] == ["touchdown_0", "touchdown_1", "level"]
     assert set(traced.graph.op) <= set(dt.expr.OPS)
     x = pack_state(u=12.0, w=0.7, q=0.01, x_e=100.0, z_e=-80.0, theta=0.05, mu_side=0.6,
                    mu_rear=0.3, lever_side=0.4, lever_rear=-0.2)
@@ -141,8 +141,39 @@ def test_analytic_gust_input_equals_its_local_linear_wind(model: dt.Model,
     np.testing.assert_allclose(model.rhs_float(40.0, x, pack_inputs(**base, **ramp), params),
                                model.rhs_float(40.0, x, pack_inputs(**held), params),
                                rtol=1e-12, atol=1e-15)
-    assert model.event_float(1, 0.0, x, pack_inputs(level_altitude=60.0), params) == \
+    assert model.event_float(2, 0.0, x, pack_inputs(level_altitude=60.0), params) == \
         pytest.approx(30.0)
+
+
+def test_model_without_command_limits_is_the_same_rhs_for_limited_commands(
+        vehicle: VehicleConfig, model: dt.Model, params: np.ndarray) -> None:
+    """The simulator's model (command_limits=False: it clips the commands itself) equals
+    the default model wherever the commands lie within their limits, and has no switch
+    of constants (the clamps of the held commands)."""
+    bare = build_airship_model(vehicle, command_limits=False)
+    x = pack_state(u=9.0, w=0.4, q=-0.01, z_e=-120.0, theta=0.03, mu_side=1.0, mu_rear=0.2,
+                   lever_side=0.3, lever_rear=0.1)
+    rng = np.random.default_rng(5)
+    for _ in range(50):
+        u = pack_inputs(mu_side_cmd=rng.uniform(0.0, 2.09), lever_side_cmd=rng.uniform(-0.5, 1),
+                        mu_rear_cmd=rng.uniform(0.0, 1.57), lever_rear_cmd=rng.uniform(-0.5, 1),
+                        elevator=rng.uniform(-0.34, 0.34), ug0=rng.uniform(-3, 3))
+        np.testing.assert_array_equal(bare.rhs_float(1.0, x, u, params),
+                                      model.rhs_float(1.0, x, u, params))
+    beyond = pack_inputs(elevator=1.0)  # outside the limit: only the default model clamps
+    assert not np.array_equal(bare.rhs_float(1.0, x, beyond, params),
+                              model.rhs_float(1.0, x, beyond, params))
+    g = bare.trace().graph
+    assert all(g.level[n] == 1 for n in bare.trace().switch_nodes)
+    assert any(model.trace().graph.level[n] == 0 for n in model.trace().switch_nodes)
+
+
+def test_parameter_vectors_are_independent_copies(vehicle: VehicleConfig) -> None:
+    a = pack_parameters(vehicle)
+    a[:] = 0.0
+    b = pack_parameters(vehicle)
+    assert b.flags.writeable and np.any(b != 0.0)
+    assert np.array_equal(b, pack_parameters(vehicle, segment_altitude=0.0))
 
 
 def test_touchdown_geometry(vehicle: VehicleConfig, model: dt.Model,
@@ -156,8 +187,10 @@ def test_touchdown_geometry(vehicle: VehicleConfig, model: dt.Model,
     xt = dt.Vars(STATE_NAMES, list(pack_state(z_e=-20.0, theta=th)))
     rear = 20.0 - 24.85 * math.sin(th) - 7.65 * math.cos(th)
     assert lowest_gear_height(xt, pv) == pytest.approx(rear)
-    assert model.event_float(0, 0.0, pack_state(z_e=-20.0, theta=th), pack_inputs(),
-                             params) == pytest.approx(rear)
+    # one touchdown event per gear point (car gear, rear gear): nose up, the rear is lower
+    assert [model.event_float(k, 0.0, pack_state(z_e=-20.0, theta=th), pack_inputs(), params)
+            for k in (0, 1)] == pytest.approx([20.0 + 14.15 * math.sin(th)
+                                               - 10.45 * math.cos(th), rear])
 
 
 # --- sanity figures of MODEL.md ---------------------------------------------------------
