@@ -1,5 +1,6 @@
 # The project's commands. Each target creates .venv from requirements.txt when it is missing.
-#   make run    the main job (the default landing; until it exists, the DT engine demonstration)
+#   make run    the main job: the default landing through the ROS stack (simulator, DT
+#               controller, recorder), summary and plots in bags/<run>/; ARGS=... for more
 #   make test   the whole test suite (lint, types, pure tests, then the ROS tier)
 #   make bench  the benchmarks; the last line printed is one JSON object of figures
 PYTHON ?= python3
@@ -12,7 +13,7 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
 export ROS_DOMAIN_ID ?= $(shell echo $$(( $$$$ % 90 + 5 )))
 export PYTHONDONTWRITEBYTECODE ?=
 
-.PHONY: run landing figures test test-fast lint bench venv clean
+.PHONY: run demo figures test test-fast lint bench venv clean
 
 venv: $(STAMP)
 
@@ -23,11 +24,11 @@ $(STAMP): requirements.txt setup.py
 	@touch $(STAMP)
 
 run: $(STAMP)
-	$(VENV)/bin/dt_demo
-
-# the ROS main job (simulator, controller, recorder as processes); see README "State"
-landing: $(STAMP)
 	$(VENV)/bin/run_landing $(ARGS)
+
+# the DT engine on its own: Kepler's problem and the vehicle model against DOP853
+demo: $(STAMP)
+	$(VENV)/bin/dt_demo
 
 # the paper's figure: mu = 0, mu = 90 deg, mu_AUT and the full DT synthesis (figures/)
 figures: $(STAMP)

@@ -5,11 +5,14 @@
   when that module exists, else airship_dt_control.synthesis.baseline's factory), or
   ``"package.module:factory"`` (any factory ``f(scenario) -> controller``; tests use this for
   their own controllers).
-- :class:`ControllerAdapter`: one control cycle on whichever interface the controller has:
-  the offline interface ``controller(t, state, info) -> Command`` (airship_sim.simulation), or
-  the DT controller's ``commands(t, state) -> dict`` with ``last_report``,
-  ``notify_ballast_drop()`` and ``predicted_path(t, state)``. Returns the command, the
-  cycle's report values (diagnostics) and the predicted path when there is one.
+- :class:`ControllerAdapter`: one control cycle through the offline interface
+  ``controller(t, state, info) -> Command`` (airship_sim.simulation), so that a node runs
+  the very control law of the offline loop (for the DT controller: its re-solve schedule,
+  terminal hold and ballast-drop notification), or, for a controller with only
+  ``commands(t, state)``, that. A controller's ``last_report`` (when it has one) gives
+  the cycle's report values (diagnostics) when the cycle made a new one, else the mode
+  is ``PROGRAM`` (the current program applied without a solve); ``predicted_path(t,
+  state)`` the path when there is one.
 - :func:`control_info`: the :class:`airship_sim.simulation.ControlInfo` a controller sees,
   rebuilt from what is on the topics (tick, ballast-drop event, wind).
 """
@@ -145,9 +148,9 @@ class ControllerAdapter:
         self.controller = controller
         self.path_every = max(int(path_every), 0)
         self.cycles = 0
-        self._notified = False
-        self._dt_style = hasattr(controller, "commands") and hasattr(controller, "last_report")
-        if not self._dt_style and not callable(controller):
+        self._last_report: Any = None
+        self._commands_only = not callable(controller) and hasattr(controller, "commands")
+        if not callable(controller) and not self._commands_only:
             raise ValueError(f"controller {controller!r} is not callable and has no commands()")
 
     def __call__(self, t: float, state: Any, info: ControlInfo) -> CycleResult:
@@ -155,22 +158,18 @@ class ControllerAdapter:
         x = np.asarray(state, dtype=float)
         self.cycles += 1
         t0 = time.perf_counter()
-        if self._dt_style:
-            if info.ballast_dropped and info.scenario.ballast_drop is not None \
-                    and not self._notified and hasattr(c, "notify_ballast_drop"):
-                c.notify_ballast_drop()
-                self._notified = True
-            if hasattr(c, "wind"):
-                c.wind = (info.wind_u, info.wind_w)
-            result = c.commands(t, x)
-        else:
-            result = c(t, x, info)
+        result = c.commands(t, x) if self._commands_only else c(t, x, info)
         cycle_ms = (time.perf_counter() - t0) * 1e3
         report = getattr(c, "last_report", None)
         if report is None and isinstance(result, tuple) and len(result) == 2:
             report = result[1]
         cmd = command_from_result(result)
-        values = _report_values(report)
+        fresh = report is not None and report is not self._last_report
+        self._last_report = report
+        if report is not None and not fresh:
+            values: dict[str, Any] = {"mode": "PROGRAM"}
+        else:
+            values = _report_values(report)
         mode = str(values.get("mode", "OK"))
         path = getattr(report, "path", None)
         if path is not None and len(path) == 0:
