@@ -65,10 +65,8 @@ def _init_consts(c, d, nd):  # pragma: no cover - replaced in kernels
 
 
 @njit(cache=True)
-def _lanes(d):
-    """The view d4[i, k, block, lane] of d[i, k, direction] that the ``*_d``
-    recurrences take (the directions are a multiple of LANES)."""
-    return d.reshape((d.shape[0], d.shape[1], d.shape[2] // LANES, LANES))
+def horner_d(c, d, nd, xd, s, r, h, order):  # pragma: no cover - replaced in kernels
+    raise RuntimeError("the driver template is not a kernel")
 
 
 # --- polynomial helpers -----------------------------------------------------------------
@@ -387,27 +385,10 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
     for s in range(NX):
         x[s] = _poly(c, STATE_ROWS[s], order, h_new)
     if nd > 0:
-        # the derivatives summed at h_new, LANES (= 4) independent Horner chains at once
-        d4 = _lanes(d)
+        # the derivatives summed at h_new, a Horner chain per direction, a group
+        # of them at once (the dense output of the derivatives reads d itself)
         for s in range(NX):
-            r = STATE_ROWS[s]
-            for mb in range(nd // LANES):
-                a0 = d4[r, order, mb, 0]
-                a1 = d4[r, order, mb, 1]
-                a2 = d4[r, order, mb, 2]
-                a3 = d4[r, order, mb, 3]
-                for k in range(order - 1, -1, -1):
-                    a0 = a0 * h_new + d4[r, k, mb, 0]
-                    a1 = a1 * h_new + d4[r, k, mb, 1]
-                    a2 = a2 * h_new + d4[r, k, mb, 2]
-                    a3 = a3 * h_new + d4[r, k, mb, 3]
-                xd[s, LANES * mb] = a0
-                xd[s, LANES * mb + 1] = a1
-                xd[s, LANES * mb + 2] = a2
-                xd[s, LANES * mb + 3] = a3
-            for k in range(order + 1):
-                for m in range(nd):
-                    tcd[s, k, m] = d[r, k, m]
+            horner_d(c, d, nd, xd, s, STATE_ROWS[s], h_new, order)
         if ev_hit >= 0:
             # the event time moves with the parameters: d tau = -dg / g'
             r = EV_ROWS[ev_hit]
@@ -497,10 +478,11 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
                 for k in range(order - 1, -1, -1):
                     acc = acc * tau + tc[s, k]
                 grid_out[gi, s] = acc
+                r = STATE_ROWS[s]
                 for m in range(nd):
-                    a2 = tcd[s, order, m]
+                    a2 = d[r, order, m]
                     for k in range(order - 1, -1, -1):
-                        a2 = a2 * tau + tcd[s, k, m]
+                        a2 = a2 * tau + d[r, k, m]
                     grid_dout[gi, s, m] = a2
             gi += 1
         t = t_new

@@ -394,12 +394,14 @@ _DUAL_TEMPLATES = {
         d[c_row, 0, @] = -sn0 * x@
         return
     s@ = 0.0
-    q@ = 0.0
     for j in range(1, k + 1):
         ja = j * c[a, j]
         jcc = j * c[c_row, k - j]
-        jcs = j * c[s_row, k - j]
         s@ += d[a, j, @] * jcc + ja * d[c_row, k - j, @]
+    q@ = 0.0
+    for j in range(1, k + 1):
+        ja = j * c[a, j]
+        jcs = j * c[s_row, k - j]
         q@ -= d[a, j, @] * jcs + ja * d[s_row, k - j, @]
     d[s_row, k, @] = s@ / k
     d[c_row, k, @] = q@ / k
@@ -483,6 +485,18 @@ _DUAL_TEMPLATES = {
     # k: the same sum as sgnsq_d's, times sgn
     "sgnsq_sq_d": ("i, sq, sgn", """
     d[i, k, @] = d[sq, k, @] * sgn
+"""),
+    # --- the driver's parts: a state's next order X(k+1) = F(k) / (k+1)
+    "integ_d": ("i, f, inv", """
+    x@ = d[f, k, @] * inv
+    d[i, k + 1, @] = x@
+"""),
+    # the derivatives of state s summed at h by Horner's rule (k: the order)
+    "horner_d": ("xd, s, r, h", """
+    a@ = d[r, k, @]
+    for j in range(k - 1, -1, -1):
+        a@ = a@ * h + d[r, j, @]
+    xd[s, @] = a@
 """),
     "select_d": ("i, a, b, sgn", """
     src = a if sgn > 0 else b

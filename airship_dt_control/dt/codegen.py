@@ -293,9 +293,12 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     upd: list[str] = []
     for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
         upd.append(f"        c[{s_row}, k + 1] = c[{f_row}, k] * inv")
-    dupd: list[str] = []
-    for s_row, f_row in zip(state_rows, rhs_rows, strict=True):
-        dupd.append(f"            d[{s_row}, k + 1, m] = d[{f_row}, k, m] * inv")
+    # the states' next order, X(k+1) = F(k) / (k+1), as the last block of the
+    # derivatives' chunks (so per group of lanes, like the recurrences)
+    dual_blocks.append(["    inv = 1.0 / (k + 1)", *(
+        f"    integ_d(c, d, nd, I64({s_row}), I64({f_row}), inv, k)"
+        for s_row, f_row in zip(state_rows, rhs_rows, strict=True))])
+    dual_rows.append(())
 
     nev = len(tm.event_nodes)
     needs_last = 1 if (nev or tm.switch_nodes) else 0
@@ -382,9 +385,6 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         "def _jet_d(c, d, nd, order, sw):",
         "    for k in range(order):",
         *dcalls,
-        "        inv = 1.0 / (k + 1)",
-        "        for m in range(nd):",
-        *dupd,
         "    k = order",
         *dtcalls,
         "",
