@@ -64,6 +64,26 @@ __all__ = ["CycleReport", "DTLandingController", "SynthesisConfig"]
 FloatArray = NDArray[np.float64]
 
 
+def _damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> FloatArray:
+    """Damped BFGS update (Powell) of the matrix b with step s and gradient change y,
+    kept positive semi-definite; b itself when the update is not defined."""
+    bs = b @ s
+    sbs = float(s @ bs)
+    sy = float(s @ y)
+    if sbs <= 1e-12 * float(s @ s):
+        b = b + 1e-6 * np.eye(s.size)
+        bs = b @ s
+        sbs = float(s @ bs)
+    if sy < 0.2 * sbs:
+        theta = 0.8 * sbs / (sbs - sy)
+        y = theta * y + (1.0 - theta) * bs
+        sy = float(s @ y)
+    if sy <= 0.0 or not np.isfinite(sy):
+        return b
+    out: FloatArray = b - np.outer(bs, bs) / sbs + np.outer(y, y) / sy
+    return out
+
+
 def _least_norm_correction(metric: FloatArray, ev: ProblemEvaluation) -> FloatArray:
     """The step d of least d^T M d with S + J d = 0 at the evaluation ``ev``."""
     jac = ev.constraint_jacobian
@@ -90,8 +110,8 @@ class SynthesisConfig:
     line_search_trials: int = 6      # step halvings before an SQP iteration gives up
     cold_start_homotopy: bool = True  # a drop ahead: solve without it first
     second_order_corrections: int = 2  # per trial step of an SQP line search
-    keep_hessian: bool = False
-    hessian_floor: float = 1e-6
+    hessian_refresh: int = 10        # cold-start SQP iterations per difference Hessian
+    hessian_floor: float = 1e-6      # of the largest eigenvalue, the floor of the others
     hessian_step: float = 1e-5       # of a command, for the difference Hessian of a cold start
     hard_ground_speed: bool = True   # ground speed 0 at T in S(A) = 0 (else a term of G)
     level_pitch: bool = True         # pitch 0 at T in S(A) = 0 (needs a pitch control)
@@ -356,6 +376,7 @@ class DTLandingController:
         it = 0
         opt = math.inf
         n = a.size
+        h_exact: FloatArray | None = None
         if self._bfgs is None or self._bfgs.shape != (n, n):
             self._bfgs = np.zeros((n, n))
         sigma0 = (t_eff - t) / cfg.layout.t_ref
@@ -364,10 +385,10 @@ class DTLandingController:
             jac = ev.constraint_jacobian
             base = hc + ev.gn_hessian + cfg.regularisation * np.eye(n)
             if exact_hessian:
-                hess = self._lagrangian_hessian(ev, scale, t, state)
-                n_eval += n
-                if cfg.keep_hessian:
-                    self._bfgs = hess - base
+                if h_exact is None or it % cfg.hessian_refresh == 0:
+                    h_exact = self._lagrangian_hessian(ev, scale, t, state)
+                    n_eval += n
+                hess = h_exact
             else:
                 hess = base + self._bfgs
             n_c = ev.constraints.size
@@ -441,8 +462,11 @@ class DTLandingController:
                 break
             y_vec = (trial.cost_gradient + trial.constraint_jacobian.T @ lam) - grad_l
             # only the part of the curvature the model Hessian does not hold
-            if not feasibility and not exact_hessian:
-                self._bfgs_update(s_vec, y_vec - base @ s_vec, hess - base)
+            if exact_hessian and h_exact is not None:
+                # between refreshes of the difference Hessian: damped BFGS updates of it
+                h_exact = _damped_bfgs(h_exact, s_vec, y_vec)
+            elif not feasibility:
+                self._bfgs = _damped_bfgs(hess - base, s_vec, y_vec - base @ s_vec)
             a = a + s_vec
             ev = trial
         return a, ev, it, n_eval, opt
@@ -498,24 +522,6 @@ class DTLandingController:
         w, v = np.linalg.eigh(hess)
         floor = self.config.hessian_floor * max(float(np.max(np.abs(w))), 1e-12)
         return (v * np.maximum(w, floor)) @ v.T
-
-    def _bfgs_update(self, s: FloatArray, y: FloatArray, b: FloatArray) -> None:
-        """Damped BFGS update (Powell) of the correction matrix b with step s and
-        gradient change y, kept positive semi-definite."""
-        bs = b @ s
-        sbs = float(s @ bs)
-        sy = float(s @ y)
-        if sbs <= 1e-12 * float(s @ s):
-            b = b + 1e-6 * np.eye(s.size)
-            bs = b @ s
-            sbs = float(s @ bs)
-        if sy < 0.2 * sbs:
-            theta = 0.8 * sbs / (sbs - sy)
-            y = theta * y + (1.0 - theta) * bs
-            sy = float(s @ y)
-        if sy <= 0.0 or not np.isfinite(sy):
-            return
-        self._bfgs = b - np.outer(bs, bs) / sbs + np.outer(y, y) / sy
 
     # -- the control law ------------------------------------------------------------------
     def commands(self, t: float, state: Any) -> dict[str, float]:
