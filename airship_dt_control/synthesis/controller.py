@@ -291,15 +291,13 @@ class DTLandingController:
             return None
         return self._drop_altitude, self._params_after
 
-    def evaluate(self, a: FloatArray, t: float, state: FloatArray,
-                 with_path: bool = False) -> ProblemEvaluation:
+    def evaluate(self, a: FloatArray, t: float, state: FloatArray) -> ProblemEvaluation:
         """S(A), I(A) and their exact derivatives for program A from (t, state),
         with this cycle's touchdown time, segments and ballast drop."""
         t_eff = self.landing_time(t)
         return self.problem.evaluate(a, t, state, t_eff, self._segments(t, t_eff),
                                      self.fixed_inputs(),
-                                     drop_at_altitude=self._drop_by_altitude(),
-                                     with_path=with_path)
+                                     drop_at_altitude=self._drop_by_altitude())
 
     def _drop_ahead(self, t: float) -> bool:
         """A ballast drop is still to come in the horizon."""
@@ -613,8 +611,10 @@ class DTLandingController:
         """The current program's predicted path: rows (t, x_E, altitude of the CV)."""
         if self.a is None:
             return np.zeros((0, 3))
-        ev = self.evaluate(self.a, t, np.asarray(state, dtype=float), with_path=True)
-        return ev.path
+        t_eff = self.landing_time(t)
+        return self.problem.predicted_path(self.a, t, np.asarray(state, dtype=float), t_eff,
+                                           self._segments(t, t_eff), self.fixed_inputs(),
+                                           drop_at_altitude=self._drop_by_altitude())
 
     def with_config(self, **changes: Any) -> DTLandingController:
         """A new controller with some settings changed."""

@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -173,7 +173,6 @@ class ProblemEvaluation:
     cost_gradient: FloatArray        # dI/dA
     gn_hessian: FloatArray           # Gauss-Newton part of d2I/dA2 (terminal terms)
     final_state: FloatArray
-    path: FloatArray = field(default_factory=lambda: np.zeros((0, 3)))  # t, x_e, altitude
     n_steps: int = 0
     message: str = ""
 
@@ -307,6 +306,57 @@ class LandingProblem:
         self._gear = [(float(vehicle.landing_gear.points[k][0]),
                        float(vehicle.landing_gear.points[k][1])) for k in range(n_gear)]
 
+    def predicted_path(self, a: FloatArray, t0: float, x0: FloatArray, t_land: float,
+                       segments: Sequence[tuple[float, FloatArray]],
+                       fixed_inputs: dict[str, float], *,
+                       drop_at_altitude: tuple[float, FloatArray] | None = None,
+                       spacing: float = 2.0) -> FloatArray:
+        """The path program A predicts from (t0, x0) to t_land, without derivatives:
+        rows (t [s], x_E [m], altitude of the CV [m]) about every ``spacing`` seconds,
+        through the same segments and ballast drop as :meth:`evaluate`; it ends early
+        where a planning propagation fails."""
+        m = self.model
+        inputs = np.zeros(m.n_inputs)
+        inputs[m.input_names.index("t_land")] = t_land
+        inputs[np.asarray(self._i_coeff)] = a
+        for k, v in {**self.weights.running_inputs(), **fixed_inputs}.items():
+            inputs[m.input_names.index(k)] = v
+        i_level = m.input_names.index("level_altitude")
+        ix, iz = m.state_names.index("x_e"), m.state_names.index("z_e")
+        pending = drop_at_altitude
+        bounds = [s[0] for s in segments[1:]] + [t_land]
+        legs = [(t_s, t_e, prm) for (t_s, prm), t_e in zip(segments, bounds, strict=True)]
+        x = np.array(x0, dtype=float)
+        rows: list[tuple[float, float, float]] = [(t0, x[ix], -x[iz])]
+        k_leg = 0
+        while k_leg < len(legs):
+            t_start, t_end, params = legs[k_leg]
+            k_leg += 1
+            if t_end <= t_start:
+                continue
+            inputs[i_level] = NO_LEVEL if pending is None else pending[0]
+            if self._ta is None:
+                self._ta = dt.TaylorIntegrator(m, x, time=t_start, inputs=inputs,
+                                               params=params, tol=self.tol)
+            ta = self._ta
+            ta.state, ta.time, ta.inputs, ta.params = x, t_start, inputs, params
+            n = max(2, int(math.ceil((t_end - t_start) / spacing)) + 1)
+            grid = np.linspace(t_start, t_end, n)[1:]
+            res = ta.propagate_grid(grid, max_steps=self.max_steps)
+            assert res.grid_states is not None
+            done = grid <= res.time
+            rows.extend((t, g[ix], -g[iz]) for t, g in zip(grid[done], res.grid_states[done],
+                                                          strict=True))
+            x = res.state
+            if res.outcome is dt.Outcome.TERMINAL_EVENT and pending is not None:
+                params_after = pending[1]
+                pending = None
+                legs.insert(k_leg, (res.time, t_end, params_after))
+                legs[k_leg + 1:] = [(ts, te, params_after) for ts, te, _ in legs[k_leg + 1:]]
+            elif res.outcome is not dt.Outcome.TIME_LIMIT:
+                break
+        return np.array(rows)
+
     @staticmethod
     def _derivatives(ta: dt.TaylorIntegrator, x: FloatArray, t: float) -> FloatArray:
         """dx/dt and the running-cost integrand at (t, x) with the integrator's
@@ -352,8 +402,8 @@ class LandingProblem:
     # -- one evaluation ------------------------------------------------------------------
     def evaluate(self, a: FloatArray, t0: float, x0: FloatArray, t_land: float,
                  segments: Sequence[tuple[float, FloatArray]], fixed_inputs: dict[str, float],
-                 *, drop_at_altitude: tuple[float, FloatArray] | None = None,
-                 with_path: bool = False) -> ProblemEvaluation:
+                 *, drop_at_altitude: tuple[float, FloatArray] | None = None
+                 ) -> ProblemEvaluation:
         """S, I and derivatives for program A from state x0 at t0 to t_land.
 
         ``segments``: (start time, parameter vector) of each segment of the
@@ -381,12 +431,10 @@ class LandingProblem:
         cost = 0.0
         cost_grad = np.zeros(n_a)
         x = np.array(x0, dtype=float)
-        path: list[tuple[float, float, float]] | None = [] if with_path else None
         n_steps = 0
         pending = drop_at_altitude
         bounds = [s[0] for s in segments[1:]] + [t_land]
         legs = [(t_s, t_e, prm) for (t_s, prm), t_e in zip(segments, bounds, strict=True)]
-        ix, iz = m.state_names.index("x_e"), m.state_names.index("z_e")
 
         def failed(why: str) -> ProblemEvaluation:
             return ProblemEvaluation(a=a, ok=False, constraints=np.full(self.n_terminal, np.nan),
@@ -411,16 +459,7 @@ class LandingProblem:
             ta.inputs = inputs
             ta.params = params
             sens = dt.Sensitivity(state_seed=state_seed, param_seed=param_seed)
-            if with_path:
-                grid = np.linspace(t_start, t_end, max(3, int((t_end - t_start) / 2.0)))
-                res = ta.propagate_grid(grid, sensitivities=sens, max_steps=self.max_steps)
-                assert res.grid_states is not None and path is not None
-                done = grid <= res.time
-                path.extend((t, g[ix], -g[iz]) for t, g in zip(grid[done],
-                                                                res.grid_states[done],
-                                                                strict=True))
-            else:
-                res = ta.propagate_until(t_end, sensitivities=sens, max_steps=self.max_steps)
+            res = ta.propagate_until(t_end, sensitivities=sens, max_steps=self.max_steps)
             n_steps += res.n_steps
             dropped = res.outcome is dt.Outcome.TERMINAL_EVENT and pending is not None
             if not (res.outcome is dt.Outcome.TIME_LIMIT or dropped) or res.jacobian is None:
@@ -475,7 +514,7 @@ class LandingProblem:
             a=a, ok=bool(np.all(np.isfinite(s_vec)) and math.isfinite(cost_total)),
             constraints=s_vec, constraint_jacobian=js, cost=cost_total,
             cost_gradient=cost_grad + jr.T @ r, gn_hessian=jr.T @ jr, final_state=x,
-            path=np.array(path) if path else np.zeros((0, 3)), n_steps=n_steps)
+            n_steps=n_steps)
 
 
 def segment_parameters(vehicle: VehicleConfig, props: MassProperties,
