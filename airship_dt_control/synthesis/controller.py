@@ -84,6 +84,15 @@ def _damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> FloatArray:
     return out
 
 
+def _better(a: ProblemEvaluation, b: ProblemEvaluation, tol: float) -> bool:
+    """Evaluation a is better than b: feasible where b is not, else the lower cost."""
+    fa = a.ok and float(np.max(np.abs(a.constraints))) <= tol
+    fb = b.ok and float(np.max(np.abs(b.constraints))) <= tol
+    if fa != fb:
+        return fa
+    return a.ok and (not b.ok or a.cost < b.cost)
+
+
 def _least_norm_correction(metric: FloatArray, ev: ProblemEvaluation) -> FloatArray:
     """The step d of least d^T M d with S + J d = 0 at the evaluation ``ev``."""
     jac = ev.constraint_jacobian
@@ -98,6 +107,9 @@ class SynthesisConfig:
     layout: ProgramLayout = field(default_factory=ProgramLayout)
     weights: SynthesisWeights = field(default_factory=SynthesisWeights)
     planning_tol: float = 1e-9
+    #: t_ref of the programs as a fraction of the scenario's landing time T (None: the
+    #: layout's own t_ref); 1/3 gives the default landing's t_ref = 60 s
+    time_scale_fraction: float | None = 1.0 / 3.0
     max_iterations: int = 4          # per control cycle (warm start)
     first_max_iterations: int = 40   # the first cycle starts cold
     constraint_tol: float = 1e-8     # ||S||_inf at convergence [m, m/s]
@@ -109,6 +121,9 @@ class SynthesisConfig:
     max_step: float = 0.5            # largest change of a command in one step [rad or 1]
     line_search_trials: int = 6      # step halvings before an SQP iteration gives up
     cold_start_homotopy: bool = True  # a drop ahead: solve without it first
+    #: a cold solution whose commands leave their limits by more than this [rad or 1]
+    #: is solved again through a soft ground speed
+    limit_excess_tolerance: float = 0.05
     second_order_corrections: int = 2  # per trial step of an SQP line search
     hessian_refresh: int = 10        # cold-start SQP iterations per difference Hessian
     hessian_floor: float = 1e-6      # of the largest eigenvalue, the floor of the others
@@ -164,7 +179,13 @@ class DTLandingController:
 
     def __init__(self, scenario: Scenario, config: SynthesisConfig | None = None) -> None:
         self.scenario = scenario
-        self.config = config or SynthesisConfig()
+        cfg = config or SynthesisConfig()
+        if cfg.time_scale_fraction is not None:
+            # the programs' time scale follows the landing: sigma = (T - t) / t_ref starts
+            # at 1 / fraction whatever T (well-scaled coefficients for long and short landings)
+            t_ref = cfg.time_scale_fraction * float(scenario.landing.landing_time)
+            cfg = replace(cfg, layout=replace(cfg.layout, t_ref=t_ref))
+        self.config = cfg
         self.vehicle = scenario.vehicle
         self.problem = LandingProblem(self.vehicle, self.config.layout, self.config.weights,
                                       scenario.landing.target_distance,
@@ -473,31 +494,62 @@ class DTLandingController:
                     ) -> tuple[FloatArray, ProblemEvaluation, int, int, float]:
         """The first solve: onto S(A) = 0 (least-norm Newton steps), then SQP toward
         the optimum, then back onto S(A) = 0 to the tolerance (the SQP's line search
-        trades a little feasibility for cost). With a ballast drop ahead, the
-        problem without the drop is solved first and its optimum starts the one
-        with it (a homotopy: the drop's step in mass and trim is large enough that
-        a start from the current commands alone may end in a poorer local optimum)."""
+        trades a little feasibility for cost), each stage of a homotopy started from
+        the optimum of the one before. With a ballast drop ahead, the problem
+        without the drop comes first (the drop's step in mass and trim is large
+        enough that a start from the current commands alone may end in a poorer
+        local optimum). A solution whose program leaves the actuator limits (a
+        short horizon from a cold guess can end there) is solved again through a
+        stage with the ground speed a soft term of G instead of a terminal
+        condition; the better of the two (feasible, then cheaper) is kept."""
         cfg = self.config
-        iters = n_eval = 0
-        stages = [True, False] if self._drop_ahead(t) and cfg.cold_start_homotopy else [False]
-        opt = math.inf
-        a = a0
-        ev: ProblemEvaluation | None = None
-        for without_drop in stages:
-            self._ignore_drop = without_drop
-            try:
-                for scheme, exact in (("feasibility", False), ("sqp", True),
-                                      ("feasibility", False)):
-                    a, ev, it_, ne_, opt_ = self._solve(t, x, a, cfg.first_max_iterations,
-                                                        scheme, exact_hessian=exact)
-                    iters, n_eval = iters + it_, n_eval + ne_
-                    if scheme == "sqp":
-                        opt = opt_
-            finally:
-                self._ignore_drop = False
-        assert ev is not None
+        hard = self.problem.hard_ground_speed
+        drop = self._drop_ahead(t) and cfg.cold_start_homotopy
+        counts = [0, 0]
+
+        def route(stages: list[tuple[bool, bool]]) -> tuple[FloatArray, ProblemEvaluation,
+                                                            float]:
+            a, opt = a0, math.inf
+            ev: ProblemEvaluation | None = None
+            for without_drop, soft_ground_speed in stages:
+                self._ignore_drop = without_drop
+                self.problem.hard_ground_speed = hard and not soft_ground_speed
+                try:
+                    for scheme, exact in (("feasibility", False), ("sqp", True),
+                                          ("feasibility", False)):
+                        a, ev, it_, ne_, opt_ = self._solve(t, x, a, cfg.first_max_iterations,
+                                                            scheme, exact_hessian=exact)
+                        counts[0] += it_
+                        counts[1] += ne_
+                        if scheme == "sqp":
+                            opt = opt_
+                finally:
+                    self._ignore_drop = False
+                    self.problem.hard_ground_speed = hard
+            assert ev is not None
+            return a, ev, opt
+
+        first = [(True, False)] if drop else []
+        best = route([*first, (False, False)])
+        if cfg.cold_start_homotopy and hard and \
+                self._program_excess(best[0], t) > cfg.limit_excess_tolerance:
+            other = route([*first, (False, True), (False, False)])
+            if _better(other[1], best[1], cfg.constraint_tol):
+                best = other
+        a, ev, opt = best
         self._a_ref = a.copy()
-        return a, ev, iters, n_eval, opt
+        return a, ev, counts[0], counts[1], opt
+
+    def _program_excess(self, a: FloatArray, t: float, n: int = 61) -> float:
+        """The largest excess of the program's commands over their limits on [t, T_eff]
+        [rad or 1] (0 within them)."""
+        lay, t_eff = self.config.layout, self.landing_time(t)
+        worst = 0.0
+        for tk in np.linspace(t, t_eff, n):
+            vals = lay.evaluate(a, float(tk), t_eff)
+            for c, (lo, hi) in self._limits.items():
+                worst = max(worst, vals[c] - hi, lo - vals[c])
+        return worst
 
     def _lagrangian_hessian(self, ev: ProblemEvaluation, scale: FloatArray, t: float,
                             state: FloatArray) -> FloatArray:

@@ -193,12 +193,12 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
     Parameters: the airship's. Built once per (vehicle structure, layout).
     """
     base = dyn.build_airship_model(vehicle, touchdown_event=False)
-    key = (base.param_names, layout)
+    key = (base.param_names, layout.degrees)  # t_ref is an input (1 / t_ref)
     if key in _MODEL_CACHE:
         return _MODEL_CACHE[key]
     slices = layout.slices()
     names = layout.names
-    inputs = ("t_land", *names, "mu_rear_cmd", "ug0", "wg0", "level_altitude",
+    inputs = ("t_land", "inv_t_ref", *names, "mu_rear_cmd", "ug0", "wg0", "level_altitude",
               *_WEIGHT_INPUTS)
     base_inputs = base.input_names
 
@@ -218,10 +218,10 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
         acc = coeffs[-1] * (len(coeffs) - 1)
         for j in range(len(coeffs) - 2, 0, -1):
             acc = acc * sigma + coeffs[j] * j
-        return -acc / layout.t_ref
+        return -acc * u.inv_t_ref
 
     def commands(t: Any, u: dt.Vars) -> dict[str, Any]:
-        sigma = (u.t_land - t) * (1.0 / layout.t_ref)
+        sigma = (u.t_land - t) * u.inv_t_ref
         return {"mu_side_cmd": program(u, "mu", sigma),
                 "lever_side_cmd": program(u, "lever", sigma),
                 "elevator": program(u, "elevator", sigma),
@@ -290,8 +290,6 @@ class LandingProblem:
         #: pitch level at touchdown as a terminal condition (without a pitch control,
         #: elevator and rear engine fixed, the pitch is left free)
         self.level_pitch = level_pitch
-        self.n_terminal = N_TERMINAL + (1 if hard_ground_speed else 0) - (0 if level_pitch
-                                                                           else 1)
         self.layout = layout
         self.weights = weights
         self.x_target = float(x_target)
@@ -318,6 +316,7 @@ class LandingProblem:
         m = self.model
         inputs = np.zeros(m.n_inputs)
         inputs[m.input_names.index("t_land")] = t_land
+        inputs[m.input_names.index("inv_t_ref")] = 1.0 / self.layout.t_ref
         inputs[np.asarray(self._i_coeff)] = a
         for k, v in {**self.weights.running_inputs(), **fixed_inputs}.items():
             inputs[m.input_names.index(k)] = v
@@ -367,6 +366,11 @@ class LandingProblem:
         out = np.zeros(k.n_integrated)
         k.module._rhs_float(full, t, ta._up, out)
         return out
+
+    @property
+    def n_terminal(self) -> int:
+        """The number of terminal conditions in S(A)."""
+        return N_TERMINAL + int(self.hard_ground_speed) - int(not self.level_pitch)
 
     # -- geometry of the terminal conditions ------------------------------------------
     def _gear_height(self, x: FloatArray, params: FloatArray) -> tuple[float, FloatArray]:
@@ -420,6 +424,7 @@ class LandingProblem:
         i_coeff = np.asarray(self._i_coeff)
         inputs = np.zeros(m.n_inputs)
         inputs[m.input_names.index("t_land")] = t_land
+        inputs[m.input_names.index("inv_t_ref")] = 1.0 / self.layout.t_ref
         inputs[i_coeff] = a
         for k, v in {**self.weights.running_inputs(), **fixed_inputs}.items():
             inputs[m.input_names.index(k)] = v

@@ -2,33 +2,11 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 5904278165
+    nanoseconds: 2792346942
   starting_time:
-    nanoseconds_since_epoch: 1797061639194650933
-  message_count: 2366
+    nanoseconds_since_epoch: 1797066513125791683
+  message_count: 2387
   topics_with_message_count:
-  - topic_metadata:
-      name: /clock
-      type: rosgraph_msgs/msg/Clock
-      serialization_format: cdr
-      offered_qos_profiles:
-      - history: unknown
-        depth: 0
-        reliability: reliable
-        durability: volatile
-        deadline:
-          sec: 9223372036
-          nsec: 854775807
-        lifespan:
-          sec: 9223372036
-          nsec: 854775807
-        liveliness: automatic
-        liveliness_lease_duration:
-          sec: 9223372036
-          nsec: 854775807
-        avoid_ros_namespace_conventions: false
-      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
-    message_count: 292
   - topic_metadata:
       name: /airship/actuators
       type: sensor_msgs/msg/JointState
@@ -50,7 +28,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
-    message_count: 292
+    message_count: 295
   - topic_metadata:
       name: /airship/events
       type: std_msgs/msg/String
@@ -94,7 +72,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-    message_count: 292
+    message_count: 294
   - topic_metadata:
       name: /airship/odom
       type: nav_msgs/msg/Odometry
@@ -116,29 +94,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-    message_count: 292
-  - topic_metadata:
-      name: /airship/wind
-      type: geometry_msgs/msg/Vector3Stamped
-      serialization_format: cdr
-      offered_qos_profiles:
-      - history: unknown
-        depth: 0
-        reliability: reliable
-        durability: volatile
-        deadline:
-          sec: 9223372036
-          nsec: 854775807
-        lifespan:
-          sec: 9223372036
-          nsec: 854775807
-        liveliness: automatic
-        liveliness_lease_duration:
-          sec: 9223372036
-          nsec: 854775807
-        avoid_ros_namespace_conventions: false
-      type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-    message_count: 292
+    message_count: 295
   - topic_metadata:
       name: /airship/sim_diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
@@ -160,7 +116,51 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 291
+    message_count: 293
+  - topic_metadata:
+      name: /airship/wind
+      type: geometry_msgs/msg/Vector3Stamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 9223372036
+          nsec: 854775807
+        lifespan:
+          sec: 9223372036
+          nsec: 854775807
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 9223372036
+          nsec: 854775807
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
+    message_count: 295
+  - topic_metadata:
+      name: /clock
+      type: rosgraph_msgs/msg/Clock
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 9223372036
+          nsec: 854775807
+        lifespan:
+          sec: 9223372036
+          nsec: 854775807
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 9223372036
+          nsec: 854775807
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
+    message_count: 295
   - topic_metadata:
       name: /airship/actuator_cmd
       type: sensor_msgs/msg/JointState
@@ -182,7 +182,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
-    message_count: 292
+    message_count: 295
   - topic_metadata:
       name: /controller/diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
@@ -204,7 +204,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 292
+    message_count: 294
   - topic_metadata:
       name: /controller/path
       type: nav_msgs/msg/Path
@@ -230,20 +230,20 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
-  - short_dt_new2_0.mcap
+  - short_dt_0.mcap
   files:
-  - path: short_dt_new2_0.mcap
+  - path: short_dt_0.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797061639194650933
+      nanoseconds_since_epoch: 1797066513125791683
     duration:
-      nanoseconds: 5904278165
-    message_count: 2366
+      nanoseconds: 2792346942
+    message_count: 2387
   custom_data:
-    messages_received: '2366'
-    messages_written: '2366'
+    messages_received: '2387'
+    messages_written: '2387'
     messages_dropped: '0'
     messages_lost: '0'
     queue_overflows: '0'
     write_errors: '0'
-    max_writer_backlog: '15'
+    max_writer_backlog: '28'
   ros_distro: jazzy
