@@ -58,3 +58,14 @@ def test_a_call_does_not_depend_on_what_earlier_calls_left() -> None:
     assert again.jacobian is not None and fresh.jacobian is not None
     assert np.array_equal(again.jacobian, fresh.jacobian)
     assert np.array_equal(_run(ta, None).state, fresh.state)
+
+
+def test_generated_derivative_recurrences_are_current() -> None:
+    """_duals.py is generated from the templates of _recurrences (regenerate it
+    with ``python -m airship_dt_control.dt._recurrences``)."""
+    from pathlib import Path
+
+    from airship_dt_control.dt import _recurrences
+
+    path = Path(_recurrences.__file__).with_name("_duals.py")
+    assert path.read_text() == _recurrences.duals_module_text()

@@ -30,6 +30,8 @@ import math
 import numpy as np
 from numba import njit
 
+from airship_dt_control.dt._duals import *  # the generated _jet_d calls these
+from airship_dt_control.dt._duals import horner_d
 from airship_dt_control.dt._recurrences import *  # the generated _jet calls these
 from airship_dt_control.dt._recurrences import LANES
 
@@ -61,11 +63,6 @@ def _jet_d(c, d, nd, order, sw):  # pragma: no cover - replaced in kernels
 
 @njit(cache=True)
 def _init_consts(c, d, nd):  # pragma: no cover - replaced in kernels
-    raise RuntimeError("the driver template is not a kernel")
-
-
-@njit(cache=True)
-def horner_d(c, d, nd, xd, s, r, h, order):  # pragma: no cover - replaced in kernels
     raise RuntimeError("the driver template is not a kernel")
 
 

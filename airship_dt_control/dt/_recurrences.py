@@ -17,11 +17,12 @@ derivatives never feed the primal spectra) and works on a group of adjacent
 directions with one accumulator per lane: the lanes are independent chains of
 the same arithmetic, which the compiler keeps in registers and packs into SIMD
 operations (an accumulation in ``d`` itself over a runtime number of
-directions can do neither). They are written once, as templates, and expanded
-for the group widths by :func:`dual_source` into the text of every kernel.
+directions can do neither). They are written once, as templates, expanded for
+the group widths by :func:`dual_source` into the generated module :mod:`._duals`.
 
 Everything here is compiled by numba and called from the generated kernels
-(:mod:`.codegen`); it has no Python-level API but :func:`dual_source`.
+(:mod:`.codegen`); it has no Python-level API but :func:`dual_source` and
+:func:`duals_module_text` (the text of :mod:`._duals`).
 """
 
 from __future__ import annotations
@@ -558,14 +559,37 @@ def dual_source() -> str:
         for w in WIDTHS:
             src += ["", "", deco, f"def {name}{w}(c, d, m, {args}, k):", *_expand(body, w)]
         src += ["", "", deco, f"def {name}(c, d, nd, {args}, k):", "    m = 0"]
-        w0 = WIDTHS[0]
-        src += [f"    while nd - m >= {w0}:",
-                f"        {name}{w0}(c, d, np.uint64(m), {args}, k)", f"        m += {w0}"]
-        for n_w, w in enumerate(WIDTHS[1:]):
-            src += [f"    {'if' if n_w == 0 else 'elif'} nd - m == {w}:",
-                    f"        {name}{w}(c, d, np.uint64(m), {args}, k)"]
+        for w in WIDTHS:
+            src += [f"    while nd - m >= {w}:",
+                    f"        {name}{w}(c, d, np.uint64(m), {args}, k)", f"        m += {w}"]
     return "\n".join(src) + "\n"
 
 
-# keep numpy imported for the generated modules' namespace
-_ = np
+_DUALS_HEADER = '''"""The derivative recurrences, generated: do not edit.
+
+Written by ``python -m airship_dt_control.dt._recurrences`` from the templates
+of :mod:`._recurrences` (``_DUAL_TEMPLATES``, expanded by ``dual_source``); a
+test checks that it is current. A module of its own, so that numba compiles
+and caches these functions once for every kernel.
+"""
+
+# ruff: noqa
+# mypy: ignore-errors
+
+import numpy as np
+from numba import njit
+
+from airship_dt_control.dt._recurrences import (U1, U2, U3, U4, U5, U6, U7, U8, U9, U10,
+                                                U11)
+'''
+
+
+def duals_module_text() -> str:
+    """The text of :mod:`._duals`."""
+    return _DUALS_HEADER + dual_source()
+
+
+if __name__ == "__main__":  # regenerate _duals.py beside this file
+    import pathlib
+
+    pathlib.Path(__file__).with_name("_duals.py").write_text(duals_module_text())

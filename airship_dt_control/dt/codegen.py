@@ -20,11 +20,12 @@ rows of running costs. The generator writes two functions:
     nodes that depend on a state or a parameter, order by order; at each
     order the directions are covered by groups of lanes (12, 8 or 4 wide,
     widest first), each chunk of the recurrence written once per width so
-    that its derivative recurrences inline (:func:`._recurrences.dual_source`).
+    that its derivative recurrences (:mod:`._duals`) inline.
 
-The kernel module is the text of :mod:`._driver` followed by the derivative
-recurrences (:func:`._recurrences.dual_source`), these functions and the
-layout constants. It is written under the kernel cache directory
+The kernel module is the text of :mod:`._driver` followed by these functions
+and the layout constants; the derivative recurrences it calls are those of
+:mod:`._duals` (generated from the templates of :mod:`._recurrences`).
+The module is written under the kernel cache directory
 with a name that hashes its whole text (so a change of the model, of the
 driver or of the recurrences gives a new module), and numba caches its
 compiled code beside it: a second process loads it without recompiling.
@@ -50,7 +51,7 @@ from typing import Any
 import numba
 import numba.core.config
 
-from ._recurrences import WIDTHS, dual_source
+from ._recurrences import WIDTHS
 from .errors import ModelDefinitionError
 from .model import TracedModel
 
@@ -402,9 +403,8 @@ def build_kernel(tm: TracedModel, event_dirs: tuple[int, ...] = (),
     if len(event_dirs) != nev or len(event_terminal) != nev:
         raise ValueError("one direction and one terminal flag per event are needed")
     driver = (_HERE / "_driver.py").read_text()
-    recs = (_HERE / "_recurrences.py").read_text()
-    text = driver + "\n\n# ==== derivative recurrences (_recurrences.dual_source) ====" + \
-        dual_source() + body
+    recs = (_HERE / "_recurrences.py").read_text() + (_HERE / "_duals.py").read_text()
+    text = driver + body
     digest = hashlib.sha256(
         (text + recs + numba.__version__ + sys.version).encode()).hexdigest()[:24]
     name = f"dtk_{digest}"

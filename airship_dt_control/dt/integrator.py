@@ -238,6 +238,8 @@ class TaylorIntegrator:
         self._t_last = self._t
         self._h_last = 0.0
         self._nd = -1
+        self._seed_cache: dict[tuple[Any, ...],
+                               tuple[int, FloatArray, FloatArray, tuple[str, ...]]] = {}
         self._alloc_dual(0)
 
     # -- state --------------------------------------------------------------------------
@@ -327,6 +329,27 @@ class TaylorIntegrator:
         self._tcd = np.zeros((k.n_integrated, self._order + 1 if nd else 1, n))
         self._ev_dt = np.zeros(n)
 
+    def _padded_seeds(self, sens: Sensitivity
+                      ) -> tuple[int, FloatArray, FloatArray, tuple[str, ...]]:
+        """The seeds (nd, xd, dparams, names) with dparams padded with zero
+        directions to a multiple of LANES; those of named states and parameters
+        are kept (the kernel only reads them), explicit seeds are checked anew."""
+        key: tuple[Any, ...] | None = None
+        if sens.state_seed is None and sens.param_seed is None:
+            st = sens.states
+            key = (st if isinstance(st, str) else tuple(st), tuple(sens.params))
+            hit = self._seed_cache.get(key)
+            if hit is not None:
+                return hit
+        nd, xd0, dparams, names = self._seeds(sens)
+        ndp = -(-nd // _LANES) * _LANES
+        if ndp > nd:
+            dparams = np.concatenate([dparams, np.zeros((dparams.shape[0], ndp - nd))], 1)
+        out = (nd, xd0, dparams, names)
+        if key is not None:
+            self._seed_cache[key] = out
+        return out
+
     def _seeds(self, sens: Sensitivity) -> tuple[int, FloatArray, FloatArray, tuple[str, ...]]:
         m = self.model
         if sens.state_seed is not None or sens.param_seed is not None:
@@ -406,13 +429,11 @@ class TaylorIntegrator:
         k = self._kernel
         names: tuple[str, ...] = ()
         if sensitivities is not None:
-            nd, xd0, dparams, names = self._seeds(sensitivities)
-            ndp = -(-nd // _LANES) * _LANES  # padded with zero directions
+            nd, xd0, dparams, names = self._padded_seeds(sensitivities)
+            ndp = dparams.shape[1]
             self._alloc_dual(ndp)
             self._xd[:, :nd] = xd0
             self._xd[:, nd:] = 0.0
-            if ndp > nd:
-                dparams = np.concatenate([dparams, np.zeros((dparams.shape[0], ndp - nd))], 1)
         else:
             nd = ndp = 0
             self._alloc_dual(0)
