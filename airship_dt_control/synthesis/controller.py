@@ -48,18 +48,20 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from airship_sim import dynamics as dyn
-from airship_sim.scenario import Scenario
+from airship_sim.config import integer, load_dataclass, quantity
+from airship_sim.scenario import Scenario, scenario_dir
 from airship_sim.vehicle import MassProperties, drop_tank
 
 from .problem import LandingProblem, ProblemEvaluation, ProgramLayout, SynthesisWeights
 
-__all__ = ["CycleReport", "DTLandingController", "SynthesisConfig"]
+__all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthesis_config"]
 
 FloatArray = NDArray[np.float64]
 
@@ -102,50 +104,70 @@ def _least_norm_correction(metric: FloatArray, ev: ProblemEvaluation) -> FloatAr
 
 @dataclass(frozen=True)
 class SynthesisConfig:
-    """Settings of the DT synthesis (msg_configs/synthesis.yaml)."""
+    """Settings of the DT synthesis; the deployed ones are ``msg_configs/synthesis.yaml``
+    (:func:`load_synthesis_config`), whose values these defaults repeat (a test keeps
+    them equal). The program layout is not in the file: it fixes the compiled model."""
 
     layout: ProgramLayout = field(default_factory=ProgramLayout)
     weights: SynthesisWeights = field(default_factory=SynthesisWeights)
-    planning_tol: float = 1e-9
-    #: t_ref of the programs as a fraction of the scenario's landing time T (None: the
+    planning_tol: float = quantity("1", gt=0.0, lt=1e-3, default=1e-9)
+    #: t_ref of the programs as a fraction of the scenario's landing time T (0: the
     #: layout's own t_ref); 1/3 gives the default landing's t_ref = 60 s
-    time_scale_fraction: float | None = 1.0 / 3.0
-    max_iterations: int = 4          # per control cycle (warm start)
-    first_max_iterations: int = 40   # the first cycle starts cold
-    constraint_tol: float = 1e-8     # ||S||_inf at convergence [m, m/s]
-    optimality_tol: float = 1e-3     # ||dL/dA||_inf at convergence [cost units]
-    terminal_floor: float = 12.0     # s: horizon at which the touchdown time is frozen
-    terminal_hold: float = 3.0       # s: last part of the horizon flown without re-solving
-    overrun_grace: float = 10.0      # s after T_eff with the program's final commands held
-    regularisation: float = 1e-8
-    max_step: float = 0.5            # largest change of a command in one step [rad or 1]
-    line_search_trials: int = 6      # step halvings before an SQP iteration gives up
-    cold_start_homotopy: bool = True  # a drop ahead: solve without it first
+    time_scale_fraction: float = quantity("1", ge=0.0, le=10.0, default=1.0 / 3.0)
+    max_iterations: int = integer(ge=1, le=1000, default=4)  # a cycle without RTI
+    first_max_iterations: int = integer(ge=1, le=1000, default=40)  # a cold start's phases
+    constraint_tol: float = quantity("1", gt=0.0, default=1e-8)  # ||S||_inf [m, m/s, rad]
+    optimality_tol: float = quantity("1", gt=0.0, default=1e-3)  # ||dL/dA||_inf
+    #: horizon at which the touchdown time is frozen [s]
+    terminal_floor: float = quantity("s", gt=0.0, le=600.0, default=12.0)
+    #: last part of the horizon flown without re-solving [s]
+    terminal_hold: float = quantity("s", ge=0.0, le=60.0, default=3.0)
+    #: after T_eff, the program's final commands held this long before a new plan [s]
+    overrun_grace: float = quantity("s", ge=0.0, le=600.0, default=10.0)
+    regularisation: float = quantity("1", ge=0.0, le=1.0, default=1e-8)
+    #: largest change of a command in one step [rad or 1]
+    max_step: float = quantity("1", gt=0.0, le=10.0, default=0.5)
+    line_search_trials: int = integer(ge=1, le=50, default=6)  # halvings of an SQP step
+    #: a cold start through a homotopy (without a drop ahead first; a soft ground
+    #: speed when the direct solution leaves the actuator limits)
+    cold_start_homotopy: bool = True
     #: a cold solution whose commands leave their limits by more than this [rad or 1]
     #: is solved again through a soft ground speed
-    limit_excess_tolerance: float = 0.05
-    second_order_corrections: int = 2  # per trial step of an SQP line search
-    hessian_refresh: int = 10        # cold-start SQP iterations per difference Hessian
-    hessian_floor: float = 1e-6      # of the largest eigenvalue, the floor of the others
-    hessian_step: float = 1e-5       # of a command, for the difference Hessian of a cold start
+    limit_excess_tolerance: float = quantity("1", ge=0.0, default=0.05)
+    second_order_corrections: int = integer(ge=0, le=10, default=2)  # per SQP trial step
+    hessian_refresh: int = integer(ge=1, le=1000, default=10)  # SQP iterations per FD Hessian
+    #: of the largest eigenvalue of the difference Hessian, the floor of the others
+    hessian_floor: float = quantity("1", gt=0.0, lt=1.0, default=1e-6)
+    #: difference step of a command for the Hessian of a cold start [rad or 1]
+    hessian_step: float = quantity("1", gt=0.0, lt=1.0, default=1e-5)
     hard_ground_speed: bool = True   # ground speed 0 at T in S(A) = 0 (else a term of G)
     level_pitch: bool = True         # pitch 0 at T in S(A) = 0 (needs a pitch control)
     #: after the first cycle, one SQP step a cycle from the current state (a
     #: real-time iteration: the next cycle's evaluation checks it) instead of
     #: iterating each cycle to convergence with a line search
     real_time_iteration: bool = True
-    step_fraction: float = 1.0       # of the SQP step taken in a real-time iteration
+    #: of the SQP step taken in a real-time iteration
+    step_fraction: float = quantity("1", gt=0.0, le=1.0, default=1.0)
     #: weight of dI/dA in a real-time iteration's step. 0 (measured best): the
     #: step is the least change of the program (in the metric of the model
     #: Hessian) that restores S(A) = 0 from the current state, so the program
     #: stays the neighbour of the optimum of the cold start; 0.02 and more
     #: excite large excursions of S (the model Hessian holds only the control
     #: and terminal terms of I, so the optimality part of the step is too long)
-    rti_gradient_weight: float = 0.0
+    rti_gradient_weight: float = quantity("1", ge=0.0, le=1.0, default=0.0)
     rti_anchor: bool = True          # real-time iterations drawn to the cold start's A
-    tracking_tol: float = 1e-2       # ||S||_inf of a real-time iteration reported TRACKING
-    resolve_period: float = 0.0      # s between re-solves (0: every control cycle);
-    # between re-solves the current program is applied
+    #: ||S||_inf of a real-time iteration reported TRACKING
+    tracking_tol: float = quantity("1", gt=0.0, default=1e-2)
+    #: time between re-solves [s] (0: every control cycle); between them the current
+    #: program is applied
+    resolve_period: float = quantity("s", ge=0.0, le=60.0, default=0.0)
+
+
+def load_synthesis_config(path: str | Path | None = None) -> SynthesisConfig:
+    """The synthesis settings of a YAML file (default ``msg_configs/synthesis.yaml``),
+    validated: a ConfigError names the file, the key and what was expected."""
+    file = Path(path) if path is not None else scenario_dir().parent / "synthesis.yaml"
+    return load_dataclass(SynthesisConfig, file)
 
 
 @dataclass
@@ -179,8 +201,8 @@ class DTLandingController:
 
     def __init__(self, scenario: Scenario, config: SynthesisConfig | None = None) -> None:
         self.scenario = scenario
-        cfg = config or SynthesisConfig()
-        if cfg.time_scale_fraction is not None:
+        cfg = config if config is not None else load_synthesis_config()
+        if cfg.time_scale_fraction > 0.0:
             # the programs' time scale follows the landing: sigma = (T - t) / t_ref starts
             # at 1 / fraction whatever T (well-scaled coefficients for long and short landings)
             t_ref = cfg.time_scale_fraction * float(scenario.landing.landing_time)

@@ -43,6 +43,7 @@ from numpy.typing import NDArray
 
 from airship_dt_control import dt
 from airship_sim import dynamics as dyn
+from airship_sim.config import quantity
 from airship_sim.vehicle import MassProperties, VehicleConfig
 
 __all__ = ["LandingProblem", "ProblemEvaluation", "ProgramLayout", "SynthesisWeights"]
@@ -139,19 +140,20 @@ class SynthesisWeights:
     retuning them needs no recompilation.
     """
 
-    lever: float = 1e-2
-    elevator: float = 1.0
-    swivel_rate: float = 1e-1
-    pitch_rate: float = 100.0
-    sink: float = 1.0
-    acceleration: float = 100.0
-    limits: float = 100.0
-    terminal_ground_speed: float = 50.0
-    terminal_pitch_rate: float = 2000.0
-    touchdown_sink_rate: float = 0.05  # m/s, the v_touchdown of S(A) = 0
-    #: m: the gear aims this far below the ground at T, so that the contact comes
+    lever: float = quantity("1", ge=0.0, default=1e-2)
+    elevator: float = quantity("1", ge=0.0, default=1.0)
+    swivel_rate: float = quantity("1", ge=0.0, default=1e-1)
+    pitch_rate: float = quantity("1", ge=0.0, default=100.0)      # [s^2/rad^2]
+    sink: float = quantity("1", ge=0.0, default=1.0)              # [s^2/m^2]
+    acceleration: float = quantity("1", ge=0.0, default=100.0)    # [s^4/m^2]
+    limits: float = quantity("1", ge=0.0, default=100.0)
+    terminal_ground_speed: float = quantity("1", ge=0.0, default=50.0)
+    terminal_pitch_rate: float = quantity("1", ge=0.0, default=2000.0)
+    #: the v_touchdown of S(A) = 0 [m/s]
+    touchdown_sink_rate: float = quantity("m/s", ge=0.0, le=1.0, default=0.05)
+    #: the gear aims this far below the ground at T [m], so that the contact comes
     #: (about depth / v_touchdown seconds) before T rather than a near miss after it
-    touchdown_aim_depth: float = 0.1
+    touchdown_aim_depth: float = quantity("m", ge=0.0, le=1.0, default=0.1)
 
     def running_inputs(self) -> dict[str, float]:
         """The running-cost weights as the synthesis model's inputs."""

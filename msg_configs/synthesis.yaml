@@ -1,0 +1,66 @@
+# The DT landing controller (airship_dt_control.synthesis.DTLandingController): the cost
+# weights of eq. 6, the touchdown aim of eq. 12 and the solver settings of eqs. 12-13.
+# Loaded by airship_dt_control.synthesis.load_synthesis_config into the validated
+# dataclasses SynthesisConfig and SynthesisWeights (an unknown key, a wrong unit or an
+# out-of-range value is an error naming this file and the key). The program layout
+# (polynomial degrees per channel) is not here: it fixes the compiled synthesis model.
+#
+# Every number is {value, unit[, note]} and converted to SI on load. The cost weights are
+# runtime inputs of the compiled model: retuning them needs no recompilation.
+weights:
+  # running cost Phi per second of the horizon
+  lever: {value: 0.01, unit: "1", note: "times (side lever^2 + rear lever^2)"}
+  elevator: {value: 1.0, unit: "1",
+             note: "times (elevator / its limit)^2; 0.01 left the problem so flat in the
+                    elevator that the cold SQP did not converge"}
+  swivel_rate: {value: 0.1, unit: "1", note: "times (d mu/dt / rate limit)^2"}
+  pitch_rate: {value: 100, unit: "1", note: "[s^2/rad^2] times q^2"}
+  sink: {value: 1.0, unit: "1",
+         note: "[s^2/m^2] times (dh/dt)^2: its minimum over a fixed descent is a steady one"}
+  acceleration: {value: 100, unit: "1",
+                 note: "[s^4/m^2] times (du/dt^2 + dw/dt^2): a smooth deceleration"}
+  limits: {value: 100, unit: "1", note: "times the squared excess of a command over its limit"}
+  # terminal part G (soft)
+  terminal_ground_speed: {value: 50, unit: "1",
+                          note: "[s^2/m^2] times (dx_E/dt)^2 at T, when the ground speed is
+                                 not a terminal condition (the cold start's soft stage)"}
+  terminal_pitch_rate: {value: 2000, unit: "1", note: "[s^2/rad^2] times q^2 at T"}
+  # the touchdown of S(A) = 0
+  touchdown_sink_rate: {value: 0.05, unit: m/s, note: "v_touchdown: dh/dt(T) = -v_touchdown"}
+  touchdown_aim_depth: {value: 0.1, unit: m,
+                        note: "the gear aims this far below the ground at T, so that the
+                               contact comes about 2 s before T, not a near miss after it"}
+planning_tol: {value: 1.0e-9, unit: "1", note: "tolerance of the planning propagations"}
+time_scale_fraction: {value: 0.3333333333333333, unit: "1",
+                      note: "t_ref = fraction x landing time T: sigma = (T - t)/t_ref starts
+                             at 3 whatever T (0: the layout's own t_ref)"}
+max_iterations: 4                  # per cycle when real_time_iteration is false
+first_max_iterations: 40           # per phase of a cold start
+constraint_tol: {value: 1.0e-8, unit: "1", note: "||S||_inf at convergence [m, m/s, rad]"}
+optimality_tol: {value: 1.0e-3, unit: "1", note: "||dL/dA||_inf at convergence [cost units]"}
+terminal_floor: {value: 12, unit: s, note: "horizon at which the touchdown time is frozen"}
+terminal_hold: {value: 3, unit: s, note: "last part of the horizon flown without re-solving"}
+overrun_grace: {value: 10, unit: s,
+                note: "after T without touchdown, the program's final commands held this long
+                       before a new terminal phase is planned"}
+regularisation: {value: 1.0e-8, unit: "1", note: "added to the KKT Hessian's diagonal"}
+max_step: {value: 0.5, unit: "1", note: "largest change of a command in one step [rad or 1]"}
+line_search_trials: 6
+cold_start_homotopy: true
+limit_excess_tolerance: {value: 0.05, unit: "1",
+                         note: "a cold solution leaving the limits by more [rad or 1] is solved
+                                again through a soft ground speed"}
+second_order_corrections: 2
+hessian_refresh: 10
+hessian_floor: {value: 1.0e-6, unit: "1"}
+hessian_step: {value: 1.0e-5, unit: "1"}
+hard_ground_speed: true
+level_pitch: true
+real_time_iteration: true
+step_fraction: {value: 1.0, unit: "1"}
+rti_gradient_weight: {value: 0.0, unit: "1",
+                      note: "0: a real-time iteration is the least change of the program that
+                             restores S(A) = 0 (0.02 and more excite large excursions of S)"}
+rti_anchor: true
+tracking_tol: {value: 1.0e-2, unit: "1", note: "||S||_inf of a cycle reported TRACKING"}
+resolve_period: {value: 0, unit: s, note: "0: a real-time iteration every control cycle"}
