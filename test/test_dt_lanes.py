@@ -69,3 +69,31 @@ def test_generated_derivative_recurrences_are_current() -> None:
 
     path = Path(_recurrences.__file__).with_name("_duals.py")
     assert path.read_text() == _recurrences.duals_module_text()
+
+
+def test_twelve_directions_through_a_terminal_event_match_one_at_a_time() -> None:
+    """12 directions (one group of 12 lanes: the primal and derivative
+    recurrences interleaved, the last order of the event's nodes too) against
+    each direction alone (a group of 4): the same columns, bit for bit, of the
+    Jacobian and of the event time's gradient."""
+    ev = dt.Event("cross", lambda t, x, u, p: x.x * x.y - 0.3, direction=0)
+    model = examples.kepler(events=(ev,))
+    rng = np.random.default_rng(7)
+    xs = rng.normal(size=(4, 12))
+    ps = rng.normal(size=(1, 12))
+    state0 = (1.0, 0.0, 0.0, 1.1)
+
+    def run(cols: slice) -> dt.Propagation:
+        ta = dt.TaylorIntegrator(model, state0, params={"mu": 1.0}, tol=1e-12)
+        return ta.propagate_until(20.0, sensitivities=dt.Sensitivity(
+            state_seed=xs[:, cols], param_seed=ps[:, cols]))
+
+    full = run(slice(0, 12))
+    assert full.terminal_event == "cross"
+    assert full.jacobian is not None and full.event_time_gradient is not None
+    for j in range(12):
+        one = run(slice(j, j + 1))
+        assert one.jacobian is not None and one.event_time_gradient is not None
+        assert np.array_equal(one.state, full.state)
+        assert np.array_equal(one.jacobian[:, 0], full.jacobian[:, j])
+        assert one.event_time_gradient[0] == full.event_time_gradient[j]

@@ -10,7 +10,9 @@ numba's compiled code beside it.
 One step (``_step``):
 
 1. the spectra of all nodes are computed order by order (eq. 9 of the
-   paper, ``X(k+1) = F(k) / (k+1)`` at unit scale);
+   paper, ``X(k+1) = F(k) / (k+1)`` at unit scale), with their forward-mode
+   derivatives when asked for (``_jet_both``: the primal recurrence at order
+   k and the derivatives' at k - 1 interleaved);
 2. the step h comes from the Jorba-Zou rule (adaptive mode) or is given
    (fixed mode, as the paper's segments);
 3. the step is shortened to the first zero of any switching condition
@@ -58,6 +60,11 @@ def _jet(c, order, sw, lock):  # pragma: no cover - replaced in kernels
 
 @njit(cache=True)
 def _jet_d(c, d, nd, order, sw):  # pragma: no cover - replaced in kernels
+    raise RuntimeError("the driver template is not a kernel")
+
+
+@njit(cache=True)
+def _jet_both(c, d, nd, order, sw, lock):  # pragma: no cover - replaced in kernels
     raise RuntimeError("the driver template is not a kernel")
 
 
@@ -273,7 +280,11 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
     # 1. spectra; a switch locked at the previous step's end keeps its branch
     for _attempt in range(2):
         _load_state(c, d, nd, x, xd, t)
-        _jet(c, order, sw, lock)
+        if nd > 0:
+            # with the derivatives (h frozen; computed again if a branch changes)
+            _jet_both(c, d, nd, order, sw, lock)
+        else:
+            _jet(c, order, sw, lock)
         # 2. step size
         h = h_fixed if h_fixed > 0.0 else _jorba_zou(c, order)
         if not (h > 0.0) or math.isnan(h):
@@ -302,9 +313,6 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
                 retry = True
         if not retry:
             break
-    # the derivatives of the spectra, with the branches now fixed (h is frozen)
-    if nd > 0:
-        _jet_d(c, d, nd, order, sw)
     # 3. zeros of switching conditions: the step never crosses a kink. The first
     # zero is the smallest refined zero > 0 (the first switch in index order on a
     # tie). A zero lies in its sample bracket, so once one switch's zero z > 0 is
