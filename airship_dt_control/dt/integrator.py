@@ -132,6 +132,21 @@ class Propagation:
         return self.outcome in (Outcome.TIME_LIMIT, Outcome.TERMINAL_EVENT, Outcome.DONE)
 
 
+def _aligned_zeros(shape: tuple[int, ...]) -> FloatArray:
+    """A C-contiguous array of zeros whose data start on a 64-byte boundary.
+
+    The derivative recurrences load and store a group of lanes as whole SIMD
+    registers; on numpy's default 16-byte alignment, every such access may
+    straddle a 32-byte boundary (and some a cache line), depending on where
+    the allocation falls (measured: about 10 % on the vehicle's sensitivities,
+    from one process to the next)."""
+    n = int(np.prod(shape))
+    buf = np.zeros(n + 8)
+    off = (-buf.ctypes.data % 64) // buf.itemsize
+    out: FloatArray = buf[off:off + n].reshape(shape)
+    return out
+
+
 def _as_vector(values: Any, n: int, what: str, names: Sequence[str]) -> FloatArray:
     if values is None:
         if n:
@@ -323,9 +338,9 @@ class TaylorIntegrator:
         k = self._kernel
         n = max(nd, 1)
         self._nd = nd
-        self._d = np.zeros((k.n_rows if nd else 1, self._order + 1 if nd else 1,
-                            max(nd, _LANES)))
-        self._xd = np.zeros((k.n_integrated, n))
+        self._d = _aligned_zeros((k.n_rows if nd else 1, self._order + 1 if nd else 1,
+                                  max(nd, _LANES)))
+        self._xd = _aligned_zeros((k.n_integrated, n))
         self._tcd = np.zeros((k.n_integrated, self._order + 1 if nd else 1, n))
         self._ev_dt = np.zeros(n)
 
