@@ -341,7 +341,9 @@ class TaylorIntegrator:
         self._d = _aligned_zeros((k.n_rows if nd else 1, self._order + 1 if nd else 1,
                                   max(nd, _LANES)))
         self._xd = _aligned_zeros((k.n_integrated, n))
-        self._tcd = np.zeros((k.n_integrated, self._order + 1 if nd else 1, n))
+        # the kernels' tcd argument is no longer used (the dense output of the
+        # derivatives reads d itself): a placeholder of the same type
+        self._tcd = np.zeros((k.n_integrated, 1, n))
         self._ev_dt = np.zeros(n)
 
     def _padded_seeds(self, sens: Sensitivity
