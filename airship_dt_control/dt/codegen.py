@@ -57,7 +57,7 @@ from typing import Any
 import numba
 import numba.core.config
 
-from ._recurrences import WIDTHS
+from ._recurrences import WIDTHS, _expand
 from .errors import ModelDefinitionError
 from .model import TracedModel
 
@@ -65,6 +65,8 @@ __all__ = ["Kernel", "build_kernel", "kernel_cache_dir", "slp_vectorize"]
 
 _HERE = Path(__file__).resolve().parent
 _CHUNK_NODES = int(os.environ.get("AIRSHIP_DT_CHUNK", "24"))
+#: chains of linear nodes fused into one expression (``AIRSHIP_DT_FUSE=0``: off)
+_FUSE_LINEAR = os.environ.get("AIRSHIP_DT_FUSE", "1") != "0"
 _LOADED: dict[str, ModuleType] = {}
 #: a derivative recurrence called on all nd directions
 _DUAL_CALL = re.compile(r"\b(\w+_d)\(c, d, nd, ")
@@ -125,6 +127,131 @@ def _lit(v: float) -> str:
     if math.isinf(v):
         return "math.inf" if v > 0 else "-math.inf"
     return repr(float(v))
+
+
+#: the operations of a time-varying node that are linear in its time-varying
+#: argument (the other argument, if any, constant over the step)
+_LINEAR = ("add", "sub", "neg", "mul", "div")
+
+
+@dataclass(frozen=True)
+class FusionPlan:
+    """The chains of linear nodes written as one expression each.
+
+    ``fused`` are the time-varying linear nodes (sums, differences, negations,
+    products and quotients by a node constant over the step) that have one
+    consumer, itself linear, and are no output of the kernel: their spectra
+    and derivatives are never stored, the expression of their consumer reads
+    their arguments instead. ``roots`` are the linear nodes that stay rows and
+    inline at least one fused node."""
+
+    fused: frozenset[int]
+    roots: frozenset[int]
+
+
+def _is_linear(tm: TracedModel, i: int) -> bool:
+    g = tm.graph
+    op = g.op[i]
+    if g.level[i] == 0 or op not in _LINEAR:
+        return False
+    if op == "mul":
+        return g.level[g.args[i][0]] == 0 or g.level[g.args[i][1]] == 0
+    if op == "div":
+        return g.level[g.args[i][1]] == 0
+    return True
+
+
+def _fusion_plan(tm: TracedModel) -> FusionPlan:
+    """Which linear nodes are inlined into their consumer (see :class:`FusionPlan`)."""
+    g = tm.graph
+    n = len(g)
+    consumers: list[set[int]] = [set() for _ in range(n)]
+    for i in range(n):
+        for a in g.args[i]:
+            consumers[a].add(i)
+    kept = {*tm.state_nodes, *tm.param_nodes, tm.time_node, *tm.rhs_nodes, *tm.cost_nodes,
+            *tm.event_nodes, *(g.args[s][0] for s in tm.switch_nodes)}
+    linear = [_is_linear(tm, i) for i in range(n)]
+    fused = frozenset(
+        i for i in range(n)
+        if linear[i] and i not in kept and len(consumers[i]) == 1
+        and linear[next(iter(consumers[i]))])
+    if not _FUSE_LINEAR:
+        return FusionPlan(fused=frozenset(), roots=frozenset())
+    roots = frozenset(i for i in range(n) if linear[i] and i not in fused
+                      and any(a in fused for a in g.args[i]))
+    return FusionPlan(fused=fused, roots=roots)
+
+
+def _linear_code(tm: TracedModel, plan: FusionPlan, root: int,
+                 seeded: list[bool]) -> tuple[str, list[str]]:
+    """The primal statement of a fused root at order k and its derivatives' lines.
+
+    Each fused node is written as the very expression its recurrence (and its
+    derivative recurrence) evaluates, with its arguments' expressions in place
+    of their rows: the arithmetic is the unfused kernel's, operation for
+    operation, only the intermediate spectra are not stored. The derivative
+    lines hold ``@`` lane markers (expanded per group width as the templates
+    of :mod:`._recurrences` are)."""
+    g = tm.graph
+    temps: list[str] = []   # primal values the derivative lines need
+    temp_of: dict[int, str] = {}
+
+    def varying(i: int) -> tuple[int, int]:
+        """(time-varying argument, constant argument or -1) of linear node i."""
+        a = g.args[i]
+        if g.op[i] == "mul":
+            return (a[1], a[0]) if g.level[a[0]] == 0 else (a[0], a[1])
+        return a[0], a[1]
+
+    def prim(i: int) -> str:
+        if i not in plan.fused and i != root:
+            return f"c[{i}, k]"
+        op, a = g.op[i], g.args[i]
+        if op == "add":
+            return f"({prim(a[0])} + {prim(a[1])})"
+        if op == "sub":
+            return f"({prim(a[0])} - {prim(a[1])})"
+        if op == "neg":
+            return f"(-{prim(a[0])})"
+        x, s = varying(i)
+        return f"({prim(x)} {'*' if op == 'mul' else '/'} c[{s}, 0])"
+
+    def prim_value(i: int) -> str:
+        """A name (or row) holding node i's primal at order k, for the duals."""
+        if i not in plan.fused:
+            return f"c[{i}, k]"
+        if i not in temp_of:
+            temp_of[i] = f"p{i}"
+            temps.append(f"    p{i} = {prim(i)}")
+        return temp_of[i]
+
+    def dual(i: int) -> str:
+        if not seeded[i]:
+            return "0.0"
+        if i not in plan.fused and i != root:
+            return f"d[{i}, k, @]"
+        op, a = g.op[i], g.args[i]
+        if op == "add":
+            return f"({dual(a[0])} + {dual(a[1])})"
+        if op == "sub":
+            return f"({dual(a[0])} - {dual(a[1])})"
+        if op == "neg":
+            return f"(-{dual(a[0])})"
+        x, s = varying(i)
+        if op == "mul":   # scale_d: d[a] * c[s, 0] + c[a] * d[s, 0]
+            if not seeded[s]:
+                return f"({dual(x)} * c[{s}, 0])"
+            return f"({dual(x)} * c[{s}, 0] + {prim_value(x)} * d[{s}, 0, @])"
+        # div_const_d: (d[a] - w d[b, 0]) / b0
+        if not seeded[s]:
+            return f"({dual(x)} / c[{s}, 0])"
+        w = f"c[{i}, k]" if i == root else prim_value(i)
+        return f"(({dual(x)} - {w} * d[{s}, 0, @]) / c[{s}, 0])"
+
+    primal = f"    c[{root}, k] = {prim(root)}"
+    lanes = f"    d[{root}, k, @] = {dual(root)}"
+    return primal, [*temps, lanes]
 
 
 def _generate(tm: TracedModel) -> tuple[str, int, int]:
@@ -217,10 +344,19 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
             dual_blocks.append([ind + dual])
             dual_rows.append(covers or (i,))
 
+    plan = _fusion_plan(tm)
     for i, op in enumerate(g.op):
         lv0 = g.level[i] == 0
         a = g.args[i]
-        if op in ("time", "state", "param"):
+        if op in ("time", "state", "param") or i in plan.fused:
+            continue
+        if i in plan.roots:  # a chain of linear nodes: one expression
+            primal, lane_lines = _linear_code(tm, plan, i, seeded)
+            jet_blocks.append([primal])
+            jet_rows.append((i,))
+            if seeded[i]:
+                dual_blocks.append(lane_lines)
+                dual_rows.append((i,))
             continue
         if op == "const":
             init_lines.append(f"    c[{i}, 0] = {_lit(g.value[i])}")
@@ -333,7 +469,11 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     top_blocks = [b for b, r in zip(dual_blocks, dual_rows, strict=True) if top_d & set(r)]
 
     def at_width(blocks: list[list[str]], w: int) -> list[list[str]]:
-        return [[_DUAL_CALL.sub(rf"\g<1>{w}(c, d, m, ", ln) for ln in b] for b in blocks]
+        # a call of a derivative recurrence at width w, or a fused chain's
+        # lines with lane markers written out for the w lanes
+        return [[out for ln in b for out in (
+            _expand(ln, w) if "@" in ln else [_DUAL_CALL.sub(rf"\g<1>{w}(c, d, m, ", ln)])]
+            for b in blocks]
 
     def group_calls(calls: list[str], kvar: str, ind: str) -> list[str]:
         return [f"{ind}{cl.replace('(c, d, m, k,', f'(c, d, np.uint64(m), {kvar},')}"
