@@ -126,3 +126,19 @@ def test_derivatives_through_fused_nodes_match_central_differences(
         fd = (np.asarray(r_up.state) - np.asarray(r_dn.state)) / (2 * eps)
         np.testing.assert_allclose(jac[:, j], fd, rtol=1e-6, atol=1e-7,
                                    err_msg=f"direction {j}")
+
+
+def test_switch_constant_over_the_call_is_no_switch_of_the_step() -> None:
+    """A where/sign_square of parameters only takes its branch once per call."""
+    def rhs(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> list[Any]:
+        gain = dt.where(p.s, p.k, -2.0 * p.k) + dt.sign_square(p.k - 1.0)
+        return [gain * x.y + dt.where(x.y + 10.0, 0.0, 1.0)]
+
+    model = dt.Model(rhs, ("y",), (), ("s", "k"), name="constant_switches")
+    assert len(model.trace().switch_nodes) == 3
+    assert model.kernel().n_switches == 1
+    for s_val, gain in ((1.0, 0.3 - 0.49), (-1.0, -0.6 - 0.49)):
+        ta = dt.TaylorIntegrator(model, [1.0], params={"s": s_val, "k": 0.3}, tol=1e-14)
+        res = ta.propagate_until(2.0)
+        # y + 10 stays positive: y = exp(gain t)
+        assert res.state[0] == pytest.approx(np.exp(gain * 2.0), rel=1e-12)

@@ -28,6 +28,13 @@ rows of running costs. The generator writes two functions:
     derivatives' lanes overlap in the processor), the other directions after
     it; with fewer, ``_jet`` then ``_jet_d``.
 
+Chains of linear nodes (sums, differences, negations, products and quotients by a
+node constant over the step) whose intermediates have one linear consumer and are
+no output are written as one expression of their root (:func:`_fusion_plan`): the
+same arithmetic, operation for operation, without storing the intermediate spectra
+and derivatives (``AIRSHIP_DT_FUSE=0`` turns it off). Switches of parameters only
+take their branch in ``_init_consts`` and are left out of the step's zero search.
+
 The kernel module is the text of :mod:`._driver` followed by these functions
 and the layout constants; the derivative recurrences it calls are those of
 :mod:`._duals` (generated from the templates of :mod:`._recurrences`).
@@ -282,8 +289,12 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     quad_rows = list(range(rows, rows + len(tm.cost_nodes)))
     rows += len(tm.cost_nodes)
 
-    switch_index = {node: j for j, node in enumerate(tm.switch_nodes)}
-    sw_cond_rows = [g.args[node][0] for node in tm.switch_nodes]
+    # the switches of the step: a switch constant over the call (its condition a
+    # function of parameters only) takes its branch once, in _init_consts, and has
+    # no zero to look for
+    switches = [node for node in tm.switch_nodes if g.level[node] != 0]
+    switch_index = {node: j for j, node in enumerate(switches)}
+    sw_cond_rows = [g.args[node][0] for node in switches]
 
     # a node's derivatives are identically zero unless it depends on a state or
     # a parameter (the seeds); those of the others are never computed
@@ -444,7 +455,7 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
     dual_rows.append(())
 
     nev = len(tm.event_nodes)
-    needs_last = 1 if (nev or tm.switch_nodes) else 0
+    needs_last = 1 if (nev or switches) else 0
 
     # numba's compile time grows faster than linearly with a function's size:
     # the recurrence is split into chunk functions of a few dozen nodes each
@@ -535,7 +546,7 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         f"TIME_ROW = {tm.time_node}",
         f"STATE_ROWS = np.array({state_rows!r}, {i64})",
         f"PARAM_ROWS = np.array({list(tm.param_nodes)!r}, {i64})",
-        f"NSW = {len(tm.switch_nodes)}",
+        f"NSW = {len(switches)}",
         f"SW_ROWS = np.array({sw_cond_rows!r}, {i64})",
         f"NEV = {nev}",
         f"EV_ROWS = np.array({list(tm.event_nodes)!r}, {i64})",
@@ -591,7 +602,7 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         *dtcalls,
         "",
     ]
-    return "\n".join(src), rows, len(tm.switch_nodes)
+    return "\n".join(src), rows, len(switches)
 
 
 def build_kernel(tm: TracedModel, event_dirs: tuple[int, ...] = (),
