@@ -78,6 +78,7 @@ __all__ = [
     "TouchdownReport",
     "airship_model",
     "open_loop_controller",
+    "segment_parameters",
     "simulate",
     "swivel_limit_time",
     "swivel_path",
@@ -457,17 +458,7 @@ class AirshipSimulator:
 
     # -- set-up ----------------------------------------------------------------------------
     def _params(self, props: MassProperties, altitude: float) -> FloatArray:
-        p = pack_parameters(self.vehicle, props, segment_altitude=max(altitude, 0.0))
-        lim = self.scenario.actuator_limits
-        for name, value in (("side_mu_min", lim.side_swivel_min),
-                            ("side_mu_max", lim.side_swivel_max),
-                            ("rear_mu_min", lim.rear_swivel_min),
-                            ("rear_mu_max", lim.rear_swivel_max),
-                            ("swivel_rate_limit", lim.swivel_rate),
-                            ("thrust_min", lim.lever_min), ("thrust_max", lim.lever_max),
-                            ("elevator_limit", lim.elevator)):
-            p[self._pidx[name]] = value
-        return p
+        return segment_parameters(self.scenario, props, altitude, self._pidx)
 
     def initial_state(self) -> FloatArray:
         """The scenario's initial state: earth velocity (airspeed cos(theta) + u_g,
@@ -773,6 +764,28 @@ def open_loop_controller(command: Command | Scenario) -> Controller:
         assert c is not None
         return Command(c.side_swivel, c.side_lever, c.rear_swivel, c.rear_lever, c.elevator)
     return sched
+
+
+def segment_parameters(scenario: Scenario, props: MassProperties, altitude: float,
+                       index: dict[str, int] | None = None) -> FloatArray:
+    """The airship parameter vector of a segment, as the simulator flies it: mass
+    properties ``props``, added masses at the segment's altitude [m] above the field,
+    the scenario's actuator limits (which override the vehicle's). ``index``: the
+    parameter names' positions, when the caller has them."""
+    vehicle = scenario.vehicle
+    p = pack_parameters(vehicle, props, segment_altitude=max(altitude, 0.0))
+    if index is None:
+        index = {n: i for i, n in enumerate(parameter_names(vehicle))}
+    lim = scenario.actuator_limits
+    for name, value in (("side_mu_min", lim.side_swivel_min),
+                        ("side_mu_max", lim.side_swivel_max),
+                        ("rear_mu_min", lim.rear_swivel_min),
+                        ("rear_mu_max", lim.rear_swivel_max),
+                        ("swivel_rate_limit", lim.swivel_rate),
+                        ("thrust_min", lim.lever_min), ("thrust_max", lim.lever_max),
+                        ("elevator_limit", lim.elevator)):
+        p[index[name]] = value
+    return p
 
 
 def tick_times(scenario: Scenario, ticks: str, t_max: float) -> FloatArray:

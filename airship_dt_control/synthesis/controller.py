@@ -57,6 +57,7 @@ from numpy.typing import NDArray
 from airship_sim import dynamics as dyn
 from airship_sim.config import integer, load_dataclass, quantity
 from airship_sim.scenario import Scenario, scenario_dir
+from airship_sim.simulation import segment_parameters
 from airship_sim.vehicle import MassProperties, drop_tank
 
 from .problem import LandingProblem, ProblemEvaluation, ProgramLayout, SynthesisWeights
@@ -300,18 +301,7 @@ class DTLandingController:
     def _plan_parameters(self, props: MassProperties, altitude: float) -> FloatArray:
         """The airship parameters of a planning segment, as the simulator sets them:
         added masses at the segment's altitude [m], the scenario's actuator limits."""
-        p = dyn.pack_parameters(self.vehicle, props, segment_altitude=max(altitude, 0.0))
-        lim = self.scenario.actuator_limits
-        names = self.problem.model.param_names
-        for name, value in (("side_mu_min", lim.side_swivel_min),
-                            ("side_mu_max", lim.side_swivel_max),
-                            ("rear_mu_min", lim.rear_swivel_min),
-                            ("rear_mu_max", lim.rear_swivel_max),
-                            ("swivel_rate_limit", lim.swivel_rate),
-                            ("thrust_min", lim.lever_min), ("thrust_max", lim.lever_max),
-                            ("elevator_limit", lim.elevator)):
-            p[names.index(name)] = value
-        return p
+        return segment_parameters(self.scenario, props, altitude)
 
     def _segments(self, t: float, t_eff: float) -> list[tuple[float, FloatArray]]:
         """The time segments of the horizon [t, T_eff]: (start, parameters)."""

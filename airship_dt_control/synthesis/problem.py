@@ -44,7 +44,7 @@ from numpy.typing import NDArray
 from airship_dt_control import dt
 from airship_sim import dynamics as dyn
 from airship_sim.config import quantity
-from airship_sim.vehicle import MassProperties, VehicleConfig
+from airship_sim.vehicle import VehicleConfig
 
 __all__ = ["LandingProblem", "ProblemEvaluation", "ProgramLayout", "SynthesisWeights"]
 
@@ -179,6 +179,24 @@ class ProblemEvaluation:
     message: str = ""
 
 
+#: a leg of a planning propagation: (start [s], end [s], airship parameters)
+Leg = tuple[float, float, FloatArray]
+
+
+def _legs(segments: Sequence[tuple[float, FloatArray]], t_land: float) -> list[Leg]:
+    """The legs of the horizon from the segments' (start, parameters), the last to t_land."""
+    bounds = [seg[0] for seg in segments[1:]] + [t_land]
+    return [(t_s, t_e, prm) for (t_s, prm), t_e in zip(segments, bounds, strict=True)]
+
+
+def _split_at_drop(legs: list[Leg], k: int, t_drop: float, params_after: FloatArray) -> None:
+    """The leg before index k ended at a ballast drop at t_drop: the rest of it, and
+    every later leg, fly with the parameters after the drop."""
+    t_end = legs[k - 1][1]
+    legs.insert(k, (t_drop, t_end, params_after))
+    legs[k + 1:] = [(ts, te, params_after) for ts, te, _ in legs[k + 1:]]
+
+
 _MODEL_CACHE: dict[tuple[Any, ...], tuple[dt.Model, tuple[str, ...]]] = {}
 
 
@@ -306,6 +324,28 @@ class LandingProblem:
         self._gear = [(float(vehicle.landing_gear.points[k][0]),
                        float(vehicle.landing_gear.points[k][1])) for k in range(n_gear)]
 
+    def _inputs(self, a: FloatArray, t_land: float, fixed_inputs: dict[str, float]
+                ) -> FloatArray:
+        """The synthesis model's input vector for program A and touchdown time t_land."""
+        m = self.model
+        inputs = np.zeros(m.n_inputs)
+        inputs[m.input_names.index("t_land")] = t_land
+        inputs[m.input_names.index("inv_t_ref")] = 1.0 / self.layout.t_ref
+        inputs[np.asarray(self._i_coeff)] = a
+        for k, v in {**self.weights.running_inputs(), **fixed_inputs}.items():
+            inputs[m.input_names.index(k)] = v
+        return inputs
+
+    def _integrator(self, x: FloatArray, t: float, inputs: FloatArray,
+                    params: FloatArray) -> dt.TaylorIntegrator:
+        """The planning integrator (one, reused), set to (t, x) with inputs and params."""
+        if self._ta is None:
+            self._ta = dt.TaylorIntegrator(self.model, x, time=t, inputs=inputs,
+                                           params=params, tol=self.tol)
+        ta = self._ta
+        ta.state, ta.time, ta.inputs, ta.params = x, t, inputs, params
+        return ta
+
     def predicted_path(self, a: FloatArray, t0: float, x0: FloatArray, t_land: float,
                        segments: Sequence[tuple[float, FloatArray]],
                        fixed_inputs: dict[str, float], *,
@@ -316,17 +356,11 @@ class LandingProblem:
         through the same segments and ballast drop as :meth:`evaluate`; it ends early
         where a planning propagation fails."""
         m = self.model
-        inputs = np.zeros(m.n_inputs)
-        inputs[m.input_names.index("t_land")] = t_land
-        inputs[m.input_names.index("inv_t_ref")] = 1.0 / self.layout.t_ref
-        inputs[np.asarray(self._i_coeff)] = a
-        for k, v in {**self.weights.running_inputs(), **fixed_inputs}.items():
-            inputs[m.input_names.index(k)] = v
+        inputs = self._inputs(a, t_land, fixed_inputs)
         i_level = m.input_names.index("level_altitude")
         ix, iz = m.state_names.index("x_e"), m.state_names.index("z_e")
         pending = drop_at_altitude
-        bounds = [s[0] for s in segments[1:]] + [t_land]
-        legs = [(t_s, t_e, prm) for (t_s, prm), t_e in zip(segments, bounds, strict=True)]
+        legs = _legs(segments, t_land)
         x = np.array(x0, dtype=float)
         rows: list[tuple[float, float, float]] = [(t0, x[ix], -x[iz])]
         k_leg = 0
@@ -336,11 +370,7 @@ class LandingProblem:
             if t_end <= t_start:
                 continue
             inputs[i_level] = NO_LEVEL if pending is None else pending[0]
-            if self._ta is None:
-                self._ta = dt.TaylorIntegrator(m, x, time=t_start, inputs=inputs,
-                                               params=params, tol=self.tol)
-            ta = self._ta
-            ta.state, ta.time, ta.inputs, ta.params = x, t_start, inputs, params
+            ta = self._integrator(x, t_start, inputs, params)
             n = max(2, int(math.ceil((t_end - t_start) / spacing)) + 1)
             grid = np.linspace(t_start, t_end, n)[1:]
             res = ta.propagate_grid(grid, max_steps=self.max_steps)
@@ -350,10 +380,8 @@ class LandingProblem:
                                                           strict=True))
             x = res.state
             if res.outcome is dt.Outcome.TERMINAL_EVENT and pending is not None:
-                params_after = pending[1]
+                _split_at_drop(legs, k_leg, res.time, pending[1])
                 pending = None
-                legs.insert(k_leg, (res.time, t_end, params_after))
-                legs[k_leg + 1:] = [(ts, te, params_after) for ts, te, _ in legs[k_leg + 1:]]
             elif res.outcome is not dt.Outcome.TIME_LIMIT:
                 break
         return np.array(rows)
@@ -424,12 +452,7 @@ class LandingProblem:
         m = self.model
         n_a = self.layout.size
         i_coeff = np.asarray(self._i_coeff)
-        inputs = np.zeros(m.n_inputs)
-        inputs[m.input_names.index("t_land")] = t_land
-        inputs[m.input_names.index("inv_t_ref")] = 1.0 / self.layout.t_ref
-        inputs[i_coeff] = a
-        for k, v in {**self.weights.running_inputs(), **fixed_inputs}.items():
-            inputs[m.input_names.index(k)] = v
+        inputs = self._inputs(a, t_land, fixed_inputs)
         i_level = m.input_names.index("level_altitude")
         n_u, n_p = m.n_inputs, m.n_params
         state_seed = np.zeros((m.n_states, n_a))
@@ -440,8 +463,7 @@ class LandingProblem:
         x = np.array(x0, dtype=float)
         n_steps = 0
         pending = drop_at_altitude
-        bounds = [s[0] for s in segments[1:]] + [t_land]
-        legs = [(t_s, t_e, prm) for (t_s, prm), t_e in zip(segments, bounds, strict=True)]
+        legs = _legs(segments, t_land)
 
         def failed(why: str) -> ProblemEvaluation:
             return ProblemEvaluation(a=a, ok=False, constraints=np.full(self.n_terminal, np.nan),
@@ -457,14 +479,7 @@ class LandingProblem:
             if t_end <= t_start:
                 continue
             inputs[i_level] = NO_LEVEL if pending is None else pending[0]
-            if self._ta is None:
-                self._ta = dt.TaylorIntegrator(m, x, time=t_start, inputs=inputs,
-                                               params=params, tol=self.tol)
-            ta = self._ta
-            ta.state = x
-            ta.time = t_start
-            ta.inputs = inputs
-            ta.params = params
+            ta = self._integrator(x, t_start, inputs, params)
             sens = dt.Sensitivity(state_seed=state_seed, param_seed=param_seed)
             res = ta.propagate_until(t_end, sensitivities=sens, max_steps=self.max_steps)
             n_steps += res.n_steps
@@ -487,8 +502,7 @@ class LandingProblem:
                 dtau = res.event_time_gradient
                 state_seed = state_seed - np.outer(f_after[:m.n_states], dtau)
                 cost_grad -= f_after[m.n_states] * dtau
-                legs.insert(k_leg, (t_drop, t_end, params_after))
-                legs[k_leg + 1:] = [(ts, te, params_after) for ts, te, _ in legs[k_leg + 1:]]
+                _split_at_drop(legs, k_leg, t_drop, params_after)
         jx = state_seed  # dx(T)/dA
         p_last = segments[-1][1]
         h, g_h = self._gear_height(x, p_last)
@@ -523,9 +537,3 @@ class LandingProblem:
             cost_gradient=cost_grad + jr.T @ r, gn_hessian=jr.T @ jr, final_state=x,
             n_steps=n_steps)
 
-
-def segment_parameters(vehicle: VehicleConfig, props: MassProperties,
-                       field_elevation: float = 0.0, altitude: float = 0.0) -> FloatArray:
-    """The airship parameter vector of a segment with mass properties ``props``."""
-    return dyn.pack_parameters(vehicle, props, segment_altitude=altitude,
-                               field_elevation=field_elevation)
