@@ -29,9 +29,6 @@ def bench_controller() -> dict[str, float]:
     i = int(np.argmin(np.abs(res.t - rep.time)))
     state = res.states[i]
     t_eff = ctl.landing_time(rep.time)
-    segs = ctl._segments(rep.time, t_eff)
-    fixed = ctl.fixed_inputs()
-    prob = ctl.problem
 
     def best(fn: object, n: int = 20) -> float:
         out = []
@@ -41,8 +38,9 @@ def bench_controller() -> dict[str, float]:
             out.append(time.perf_counter() - s)
         return min(out)
 
-    with_duals = best(lambda: prob.evaluate(rep.program, rep.time, state, t_eff, segs, fixed))
-    ta = prob._ta
+    with_duals = best(lambda: ctl.evaluate(rep.program, rep.time, state))
+    # the same propagation without derivatives, on the planning integrator itself
+    ta = ctl.problem._ta
     assert ta is not None
 
     def plain() -> None:
