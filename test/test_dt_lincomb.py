@@ -1,4 +1,4 @@
-"""Fused chains of linear nodes (codegen's linear-combination pass).
+"""Fused chains of linear nodes (codegen's linear-combination pass, AIRSHIP_DT_FUSE=1).
 
 Time-varying sums, differences, negations and products or quotients by a node constant
 over the step that have a single, linear consumer are written into their consumer's
@@ -47,7 +47,8 @@ X0 = [0.4, -0.2, 0.7]
 PARAMS = {"m": 1.7, "k": 0.6}
 
 
-def test_plan_keeps_shared_intermediates_and_outputs() -> None:
+def test_plan_keeps_shared_intermediates_and_outputs(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(codegen, "_FUSE_LINEAR", True)
     tm = _model("lincomb_plan").trace()
     g = tm.graph
     plan = codegen._fusion_plan(tm)
@@ -89,7 +90,11 @@ def pair() -> tuple[dt.Model, dt.Model]:
     finally:
         mp.undo()
     fused = _model("lincomb_fused")
-    fused.kernel()
+    try:
+        mp.setattr(codegen, "_FUSE_LINEAR", True)
+        fused.kernel()
+    finally:
+        mp.undo()
     assert fused.kernel().path != plain.kernel().path
     return fused, plain
 
