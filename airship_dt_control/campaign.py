@@ -206,6 +206,14 @@ def _stat(values: Sequence[float], how: str) -> float:
     return float(np.percentile(v, 95))
 
 
+def _by_controller(results: Sequence[RunResult]) -> dict[str, list[RunResult]]:
+    """The runs of each controller, controllers in order of appearance."""
+    out: dict[str, list[RunResult]] = {}
+    for r in results:
+        out.setdefault(r.controller, []).append(r)
+    return out
+
+
 def statistics(results: Sequence[RunResult], max_sink: float,
                max_along: float) -> list[dict[str, Any]]:
     """One row per controller (in order of appearance): n, failures, touchdowns; sink rate
@@ -215,12 +223,7 @@ def statistics(results: Sequence[RunResult], max_sink: float,
     limits; number of runs that hit an actuator limit and the union of their names;
     mean touchdown time [s]; per-cycle solve time p50/p99 [ms] over the runs' p50/p99."""
     rows: list[dict[str, Any]] = []
-    kinds: list[str] = []
-    for r in results:
-        if r.controller not in kinds:
-            kinds.append(r.controller)
-    for k in kinds:
-        rs = [r for r in results if r.controller == k]
+    for k, rs in _by_controller(results).items():
         td = [r for r in rs if r.touchdown]
         n = len(rs)
         sink = [r.sink_rate for r in td]
@@ -284,12 +287,7 @@ def plot_dispersion(results: Sequence[RunResult], path: Path, max_sink: float,
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7.5, 5.0), dpi=120)
-    kinds: list[str] = []
-    for r in results:
-        if r.controller not in kinds:
-            kinds.append(r.controller)
-    for k in kinds:
-        rs = [r for r in results if r.controller == k]
+    for k, rs in _by_controller(results).items():
         td = [r for r in rs if r.touchdown]
         ax.scatter([r.along_track_error for r in td], [r.sink_rate for r in td], s=18,
                    alpha=0.75, label=f"{k} ({len(td)} touchdowns, {len(rs) - len(td)} "
