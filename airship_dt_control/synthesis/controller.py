@@ -185,7 +185,6 @@ class CycleReport:
     landing_time: float
     cost: float
     evaluations: int
-    path: FloatArray = field(default_factory=lambda: np.zeros((0, 3)))
     message: str = ""
     program: FloatArray = field(default_factory=lambda: np.zeros(0))  # A applied
 
