@@ -1,34 +1,36 @@
 """The landing problem in the image field: S(A) = 0 (eq. 12), I(A) (eq. 6), dI/dA.
 
 Program control (eq. 10). Over the remaining horizon the commands of the side
-swivel mu, the side thrust lever and the elevator are polynomials in the
-normalised time to go sigma = (T - t) / T_ref,
+swivel mu, the side thrust lever, the elevator and the rear thrust lever are
+polynomials in the normalised time to go sigma = (T - t) / t_ref,
 
-    u_c(t, A_c) = sum_j a_cj sigma^j,        c in {mu, lever, elevator},
+    u_c(t, A_c) = sum_j a_cj sigma^j,    c in {mu, lever, elevator, rear_lever},
 
 an analytic family whose spectrum U(k, A) (eq. 10) the engine derives from
 the same expression. The synthesis model is the airship model (eq. 4) with
 these programs in place of its command inputs, so the program drives the real
 actuator dynamics (rate-limited swivel servo, engine lag, saturations at
 events): whatever the program asks, the predicted path is what the rate-limited
-actuators can do, and the limits are respected by construction.
+actuators can do.
 
 Terminal state (eq. 11). One propagation of the spectral model (eq. 9) over
 the horizon, split at a ballast drop into segments joined by eq. 7 (state
-continuous, mass properties stepped), gives x(T; A) and, by forward-mode
-derivatives carried on the spectra, dx(T)/dA exactly.
+continuous, mass properties stepped; a drop by altitude at an event of the
+propagation), gives x(T; A) and, by forward-mode derivatives carried on the
+spectra, dx(T)/dA exactly.
 
 Terminal conditions (eq. 12), hard:
     h_gear(T) = -d_aim          lowest gear point on (just below) the ground
     dh/dt(T) = -v_touchdown     vertical speed near zero (a small sink so the
                                  closed loop does not hover above the ground)
     x_E(T) = x_target           at the set distance
-    theta(T) = 0                level on the ground (a realistic NT touchdown)
-Cost (eq. 6): I = G + integral of Phi, with
-    Phi = w_lever lever^2 + w_el (elevator/el_max)^2 + w_rate (dmu/dt / rate_max)^2 + w_q q^2
-integrated spectrally (eq. 3: a quadrature state), and the terminal part
-    G = 1/2 (w_vg (dx_E/dt)^2 + w_q q^2) at T
-(ground speed and pitch rate near zero).
+    theta(T) = 0                level on the ground (optional: it needs a pitch control)
+    dx_E/dt(T) = 0              no ground speed (optional: else a soft term of G)
+Cost (eq. 6): I = G + integral of Phi, with Phi the weighted squares of the
+levers, the elevator, the swivel rate, q, the sink rate, the accelerations and
+any command's excess over its limit (:class:`SynthesisWeights`), integrated
+spectrally (eq. 3: a quadrature state), and the terminal part
+    G = 1/2 (w_q q^2 [+ w_vg (dx_E/dt)^2 when the ground speed is soft]) at T.
 """
 
 from __future__ import annotations
