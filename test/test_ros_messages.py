@@ -101,3 +101,15 @@ def test_full_state_order_matches_the_model() -> None:
     x = model_state(_body(), a)
     d = dict(zip(STATE_NAMES, x, strict=True))
     assert d["z_e"] == -95.0 and d["mu_rear"] == 0.1 and d["lever_rear"] == 0.05
+
+
+def test_a_recorded_scenario_path_resolves_in_any_checkout(tmp_path) -> None:
+    from airship_sim.ros.simulator_node import portable_scenario_path, resolve_scenario
+    from airship_sim.scenario import scenario_dir
+
+    inside = scenario_dir() / "short_landing.yaml"
+    assert portable_scenario_path(inside) == "scenarios/short_landing.yaml"
+    assert resolve_scenario(portable_scenario_path(inside)) == scenario_dir().parent / \
+        "scenarios/short_landing.yaml"
+    outside = tmp_path / "mine.yaml"
+    assert portable_scenario_path(outside) == str(outside)

@@ -194,7 +194,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not 0.0 <= command_timeout <= 3600.0:
         ap.error("--command-timeout must be in [0, 3600] s")
 
-    from airship_sim.ros.simulator_node import resolve_scenario
+    from airship_sim.ros.simulator_node import portable_scenario_path, resolve_scenario
 
     scen_path = resolve_scenario(a.scenario).resolve()
     try:
@@ -257,7 +257,8 @@ def main(argv: Sequence[str] | None = None) -> int:
               f"logs in {logs}", file=sys.stderr)
         return code or EXIT_PROCESS
     summary = summarize_bag(bag, scenario)
-    summary.update(run=run, bag=str(bag), controller=a.controller, scenario_file=str(scen_path),
+    summary.update(run=run, bag=str(bag), controller=a.controller,
+                   scenario_file=portable_scenario_path(scen_path),
                    mode="realtime" if a.realtime else "lockstep", wall_time_s=wall,
                    command_timeout_s=command_timeout,
                    exit_codes=codes, domain_id=int(env["ROS_DOMAIN_ID"]))

@@ -110,6 +110,16 @@ def resolve_scenario(path: str) -> Path:
     return p
 
 
+def portable_scenario_path(path: Path) -> str:
+    """The inverse of :func:`resolve_scenario` for records (a bag's summary): a scenario
+    under msg_configs/ as its path relative to it (``scenarios/x.yaml``), which resolves
+    in any checkout; any other path as it stands."""
+    try:
+        return str(Path(path).resolve().relative_to(config_dir().resolve()))
+    except ValueError:
+        return str(path)
+
+
 def command_of(a: m.ActuatorCommand) -> Command:
     return Command(side_swivel=a.mu_side_cmd, side_lever=a.lever_side_cmd,
                    rear_swivel=a.mu_rear_cmd, rear_lever=a.lever_rear_cmd, elevator=a.elevator)

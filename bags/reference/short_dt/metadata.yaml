@@ -2,9 +2,9 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 2792346942
+    nanoseconds: 2246526851
   starting_time:
-    nanoseconds_since_epoch: 1797066513125791683
+    nanoseconds_since_epoch: 1797070560368543462
   message_count: 2387
   topics_with_message_count:
   - topic_metadata:
@@ -234,9 +234,9 @@ rosbag2_bagfile_information:
   files:
   - path: short_dt_0.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797066513125791683
+      nanoseconds_since_epoch: 1797070560368543462
     duration:
-      nanoseconds: 2792346942
+      nanoseconds: 2246526851
     message_count: 2387
   custom_data:
     messages_received: '2387'
@@ -245,5 +245,5 @@ rosbag2_bagfile_information:
     messages_lost: '0'
     queue_overflows: '0'
     write_errors: '0'
-    max_writer_backlog: '28'
+    max_writer_backlog: '13'
   ros_distro: jazzy
