@@ -34,7 +34,8 @@ from .config import (
 )
 from .errors import ConfigError
 from .gusts import W20_KT
-from .vehicle import VehicleConfig, load_vehicle
+from .aerodynamics import profile_radius
+from .vehicle import HullConfig, VehicleConfig, load_vehicle
 from .wind import GustConfig, TurbulenceConfig, WindConfig
 
 __all__ = [
@@ -48,6 +49,7 @@ __all__ = [
     "TouchdownLimits",
     "WindSpec",
     "default_scenario_path",
+    "hull_gust_stations",
     "load_scenario",
     "main",
     "scenario_dir",
@@ -56,6 +58,7 @@ __all__ = [
 _PI = math.pi
 _TANKS = ("main_tank", "locker")
 _TRIGGERS = ("time", "altitude")
+_PENETRATION = ("point", "hull")
 
 
 @dataclass(frozen=True)
@@ -115,10 +118,29 @@ class GustSpec:
     shape: str = "full"
 
 
+HULL_GUST_STATIONS = 48
+"""Stations of the gust penetration along the hull (midpoints of equal lengths)."""
+
+
+def hull_gust_stations(hull: HullConfig, n: int = HULL_GUST_STATIONS
+                       ) -> tuple[tuple[float, float], ...]:
+    """Stations of the frozen-turbulence gust penetration (:mod:`airship_sim.wind`):
+    (distance [m] aft of the nose, weight) at the midpoints of n equal lengths of the
+    hull, weighted by the cross-section area of the fitted profile (r^2, strip theory of
+    the gust-acceleration terms), weights summing to 1."""
+    a = 0.5 * hull.length
+    xi = [a * (1.0 - (2 * j + 1) / n) for j in range(n)]  # arms forward of the CV
+    area = [profile_radius(hull, x) ** 2 for x in xi]
+    total = sum(area)
+    return tuple((a - x, r2 / total) for x, r2 in zip(xi, area, strict=True))
+
+
 @dataclass(frozen=True)
 class WindSpec:
     """Disturbances: mean wind, Dryden turbulence (``turbulence``: none, light,
-    moderate, severe: W20 = 0 / 15 / 30 / 45 kt), 1-cosine gusts, seed."""
+    moderate, severe: W20 = 0 / 15 / 30 / 45 kt), 1-cosine gusts, seed, and how the
+    turbulence meets the hull (``gust_penetration``: ``point``, MODEL.md's point model,
+    or ``hull``, a frozen field carried past the hull, :mod:`airship_sim.wind`)."""
 
     direction: str
     turbulence: str
@@ -127,14 +149,22 @@ class WindSpec:
     min_airspeed: float = quantity("m/s", gt=0.0, le=5.0)
     seed: int = integer(ge=0, le=2**63 - 1)
     gusts: tuple[GustSpec, ...] = ()
+    gust_penetration: str = "point"
 
-    def to_wind_config(self) -> WindConfig:
-        """The :class:`~airship_sim.wind.WindConfig` of this section."""
+    def to_wind_config(self, hull: HullConfig | None = None) -> WindConfig:
+        """The :class:`~airship_sim.wind.WindConfig` of this section; ``hull`` gives the
+        stations of ``gust_penetration: hull`` (:func:`hull_gust_stations`)."""
+        stations: tuple[tuple[float, float], ...] = ()
+        if self.gust_penetration == "hull":
+            if hull is None:
+                raise ValueError("gust_penetration 'hull' needs the vehicle's hull")
+            stations = hull_gust_stations(hull)
         return WindConfig(
             mean_speed_mps=self.mean_speed, mean_direction=self.direction,
             turbulence=TurbulenceConfig(intensity=self.turbulence,
                                         sample_interval_s=self.sample_interval,
-                                        min_airspeed_mps=self.min_airspeed),
+                                        min_airspeed_mps=self.min_airspeed,
+                                        hull_stations=stations),
             gusts=tuple(GustConfig(start_s=g.start, ramp_s=g.ramp, amplitude_mps=g.amplitude,
                                    axis=g.axis, shape=g.shape) for g in self.gusts),
             seed=self.seed)
@@ -236,7 +266,7 @@ class Scenario:
     @property
     def wind_config(self) -> WindConfig:
         """The wind of :mod:`airship_sim.wind` for this scenario."""
-        return self.wind.to_wind_config()
+        return self.wind.to_wind_config(self.vehicle.hull)
 
 
 def scenario_dir() -> Path:
@@ -350,6 +380,7 @@ def load_scenario(path: str | Path | None = None, *,
     sf = build_dataclass(_ScenarioFile, data, file=file)
     _choice(sf.wind.direction, ("head", "tail"), file, "wind.direction")
     _choice(sf.wind.turbulence, tuple(W20_KT), file, "wind.turbulence")
+    _choice(sf.wind.gust_penetration, _PENETRATION, file, "wind.gust_penetration")
     bounds = _read_boundaries(bounds_raw, file, "landing.segment_boundaries")
     T = sf.landing.landing_time
     for i, tb in enumerate(bounds):
@@ -359,7 +390,8 @@ def load_scenario(path: str | Path | None = None, *,
     landing_t = LandingTarget(sf.landing.target_distance, T, bounds)
     wind_spec = WindSpec(sf.wind.direction, sf.wind.turbulence, sf.wind.mean_speed,
                          sf.wind.sample_interval, sf.wind.min_airspeed, sf.wind.seed,
-                         _read_gusts(gusts_raw, file))
+                         _read_gusts(gusts_raw, file),
+                         gust_penetration=sf.wind.gust_penetration)
     _check(sf.max_time >= T, file, "max_time.value",
            f"expected at least the landing time {T:g} s, got {sf.max_time:g} s")
 

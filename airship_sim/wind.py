@@ -41,6 +41,29 @@ The tick-boundary value is the sum of
   v_m pi^2 dt^2 / (16 t_m^2) (0.15 % of v_m for dt = 0.1 s, t_m = 2 s); the gust slope
   inside a tick is the mean slope over the tick.
 
+Gust penetration along the hull (``TurbulenceConfig.hull_stations``)
+--------------------------------------------------------------------
+MODEL.md applies the Dryden gust at one point. Near the ground the vertical scale
+L_w = h is 3-30 m, far below the 75 m hull, and a point gust then drives the whole
+hull with eddies that in the air cancel along it. With stations the turbulence is a
+field frozen in the air (Taylor's hypothesis) that the air carries past the hull at the
+airspeed V = max(V_air, V_min): the station d_i metres aft of the leading one sees
+now what the leading one saw d_i / V ago, and the wind of a tick boundary is the
+weighted mean over the stations,
+
+    u_g(t) = sum_i c_i u_lead(t - d_i / V),  w_g(t) = sum_i c_i w_lead(t - d_i / V).
+
+:meth:`airship_sim.scenario.Scenario.wind_config` weights the stations by the local
+cross-section area (c_i ~ r(xi_i)^2): the gust-acceleration terms, Froude-Krylov plus
+added mass, dominate a buoyant hull's response and act on it strip by strip in
+proportion to the area (slender-body strip theory). What the mean leaves out is the
+gradient of the gust along the hull (a pitching gust q_g, as MIL-F-8785C has for
+aircraft). The leading station's series is the Dryden process of the point model,
+sampled at T_s and interpolated linearly; before the first tick it is generated at
+the first tick's h and V for the longest delay at V_min. The mean is the Dryden
+process seen through the hull: its variance is the double sum
+sum_ij c_i c_j R(|d_i - d_j|) of the autocorrelations (:func:`hull_mean_variance`).
+
 Analytic gust (``WindModel(config, analytic_gusts=True)``, what the simulator uses): the
 airship model carries one 1-cosine gust written in time (inputs gust_t0, gust_duration,
 gust_omega, gust_u, gust_w of :mod:`airship_sim.dynamics`). In each tick the first gust
@@ -69,6 +92,8 @@ from airship_sim.gusts import (
     W20_KT,
     DrydenParameters,
     DrydenTurbulence,
+    dryden_autocorrelation_u,
+    dryden_autocorrelation_w,
     one_minus_cosine,
 )
 
@@ -80,9 +105,12 @@ __all__ = [
     "WindModel",
     "WindSample",
     "WindSegment",
+    "hull_mean_variance",
 ]
 
 _GUST_AXES = ("u", "w")
+MAX_HULL_STATIONS = 1000
+"""Most stations of a gust penetration (:attr:`TurbulenceConfig.hull_stations`)."""
 
 
 def _cosine_phase(g: GustConfig) -> float:
@@ -125,6 +153,25 @@ def _choice(cls: str, name: str, value: object, choices: tuple[str, ...]) -> str
     if not isinstance(value, str) or value not in choices:
         raise ValueError(f"{cls}.{name} must be one of {', '.join(choices)}; got {value!r}")
     return value
+
+
+def hull_mean_variance(stations: tuple[tuple[float, float], ...], params: DrydenParameters
+                       ) -> tuple[float, float]:
+    """Variances [m^2/s^2] of the hull-mean gust (u, w) of frozen Dryden turbulence.
+
+    sum_ij c_i c_j sigma^2 R(|d_i - d_j|) with the normalised autocorrelations of
+    :mod:`airship_sim.gusts` in the distance along the flow (see "Gust penetration" in the
+    module docstring); the point model (no stations) gives sigma_u^2, sigma_w^2.
+    """
+    if not stations:
+        return params.sigma_u_mps ** 2, params.sigma_w_mps ** 2
+    d = np.array([s[0] for s in stations])
+    c = np.array([s[1] for s in stations])
+    sep = np.abs(d[:, None] - d[None, :])
+    ru = dryden_autocorrelation_u(sep, params.L_u_m)
+    rw = dryden_autocorrelation_w(sep, params.L_w_m)
+    return (float(params.sigma_u_mps ** 2 * c @ ru @ c),
+            float(params.sigma_w_mps ** 2 * c @ rw @ c))
 
 
 @dataclass(frozen=True)
@@ -174,15 +221,33 @@ class TurbulenceConfig:
         min_airspeed_mps: V_min [m/s] (> 0); the filters use max(V_air, V_min) since they are
             singular at V = 0 (MODEL.md suggests 1-2 m/s).
         min_altitude_m: altitude clamp [m] (> 0; MIL-F-8785C: 10 ft = 3.048 m).
+        hull_stations: gust penetration along the hull (see "Gust penetration" in the
+            module docstring): pairs (distance d_i [m] aft of the leading station, weight
+            c_i), weights summing to 1; empty (default) is the point model of MODEL.md.
     """
 
     intensity: str | float = "light"
     sample_interval_s: float = 0.1
     min_airspeed_mps: float = 1.5
     min_altitude_m: float = MIL_MIN_ALTITUDE_FT * FT_TO_M
+    hull_stations: tuple[tuple[float, float], ...] = ()
 
     def __post_init__(self) -> None:
         c = "TurbulenceConfig"
+        if isinstance(self.hull_stations, list):
+            object.__setattr__(self, "hull_stations", tuple(self.hull_stations))
+        st = self.hull_stations
+        if not isinstance(st, tuple) or len(st) > MAX_HULL_STATIONS or any(
+                not (isinstance(p, (tuple, list)) and len(p) == 2 and _is_real(p[0])
+                     and _is_real(p[1]) and p[0] >= 0.0 and p[1] >= 0.0) for p in st):
+            raise ValueError(
+                f"{c}.hull_stations must be at most {MAX_HULL_STATIONS} pairs (distance aft"
+                f" of the leading station [m] >= 0, weight >= 0), got {self.hull_stations!r}")
+        object.__setattr__(self, "hull_stations",
+                           tuple((float(d), float(w)) for d, w in st))
+        if st and abs(sum(w for _, w in self.hull_stations) - 1.0) > 1e-9:
+            raise ValueError(f"{c}.hull_stations: the weights must sum to 1, got "
+                             f"{sum(w for _, w in self.hull_stations)!r}")
         if isinstance(self.intensity, str):
             _choice(c, "intensity", self.intensity, tuple(W20_KT))
         elif not (
@@ -360,6 +425,14 @@ class WindModel:
         )
         self._ts = tc.sample_interval_s
         self._t0: float | None = None
+        # gust penetration: delays d_i [m] and weights c_i of the stations; j0 samples of
+        # history before t0 (the longest delay at V_min), sample j at t0 + (j - j0) T_s
+        self._delay = np.array([d for d, _ in tc.hull_stations], dtype=float)
+        self._weight = np.array([c for _, c in tc.hull_stations], dtype=float)
+        self._hull = bool(tc.hull_stations)
+        d_max = float(np.max(self._delay)) if self._hull else 0.0
+        self._j0 = math.ceil(d_max / (tc.min_airspeed_mps * self._ts)) + 1 if d_max > 0 else 0
+        self._buf = np.zeros((2, 0))  # the samples again, as an array (hull stations)
         self._su: list[float] = []  # turbulence samples at t0 + j T_s
         self._sw: list[float] = []
         # tick-boundary knots
@@ -383,6 +456,8 @@ class WindModel:
 
     def _turbulence(self, t: float, h: float, V: float) -> tuple[float, float]:
         assert self._t0 is not None
+        if self._hull:
+            return self._hull_mean(t, h, V)
         s = (t - self._t0) / self._ts
         j = max(math.floor(s), 0)
         while len(self._su) < j + 2:
@@ -396,6 +471,31 @@ class WindModel:
             self._su[j] + f * (self._su[j + 1] - self._su[j]),
             self._sw[j] + f * (self._sw[j + 1] - self._sw[j]),
         )
+
+    def _hull_mean(self, t: float, h: float, V: float) -> tuple[float, float]:
+        """The station-weighted mean of the leading station's series at t (frozen field
+        carried past the hull at max(V, V_min))."""
+        assert self._t0 is not None
+        s_now = (t - self._t0) / self._ts + self._j0
+        need = max(math.floor(s_now), 0) + 2
+        if len(self._su) < need:
+            if self._buf.shape[1] < need:
+                grown = np.zeros((2, max(need, 2 * self._buf.shape[1])))
+                grown[:, :len(self._su)] = self._buf[:, :len(self._su)]
+                self._buf = grown
+            while len(self._su) < need:
+                u, w = self._turb.step(h, V)
+                self._buf[0, len(self._su)] = u
+                self._buf[1, len(self._su)] = w
+                self._su.append(u)
+                self._sw.append(w)
+        v_eff = max(V, self.config.turbulence.min_airspeed_mps)
+        s = np.maximum(s_now - self._delay / (v_eff * self._ts), 0.0)
+        j = np.minimum(np.floor(s).astype(np.int64), len(self._su) - 2)
+        f = s - j
+        seen = self._buf[:, j] + f * (self._buf[:, j + 1] - self._buf[:, j])
+        mean = seen @ self._weight
+        return float(mean[0]), float(mean[1])
 
     def _knot(self, t: float, h: float, V: float) -> None:
         ut, wt = self._turbulence(t, h, V)
@@ -544,11 +644,12 @@ class WindModel:
         )
 
     def turbulence_samples(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Raw Dryden samples on the generator grid: (t [s], u_g [m/s], w_g [m/s])."""
+        """Raw Dryden samples on the generator grid: (t [s], u_g [m/s], w_g [m/s]); with
+        hull stations the leading station's series, its history before t0 included."""
         n = len(self._su)
         t0 = 0.0 if self._t0 is None else self._t0
         return (
-            t0 + self._ts * np.arange(n, dtype=float),
+            t0 + self._ts * (np.arange(n, dtype=float) - self._j0),
             np.array(self._su, dtype=float),
             np.array(self._sw, dtype=float),
         )

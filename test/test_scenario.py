@@ -52,6 +52,18 @@ def test_turbulent_landing_sections(raw: dict[str, Any]) -> None:
     assert sc.ballast_drop is not None and sc.ballast_drop.trigger == "altitude"
     assert sc.ballast_drop.mass == 200.0 and sc.ballast_drop.tank == "main_tank"
     assert sc.landing.segment_boundaries == (60.0, 120.0, 160.0)
+    # the turbulence meets the hull as a frozen field (airship_sim.wind): stations over
+    # the whole hull, nose first, area-weighted
+    st = sc.wind_config.turbulence.hull_stations
+    assert sc.wind.gust_penetration == "hull" and len(st) == 48
+    assert sum(c for _, c in st) == pytest.approx(1.0)
+    d = [x for x, _ in st]
+    assert d == sorted(d) and 0.0 < d[0] < 1.0 and sc.vehicle.hull.length - 1.0 < d[-1]
+    mid = max(st, key=lambda s_: s_[1])[0]
+    assert abs(mid - 0.5 * sc.vehicle.hull.length) < 1.0  # the widest section weighs most
+    default = load_scenario(scenario_dir() / "default_landing.yaml")
+    assert default.wind.gust_penetration == "point"
+    assert default.wind_config.turbulence.hull_stations == ()
 
 
 Edit = Callable[[dict[str, Any]], None]
@@ -94,6 +106,8 @@ MISTAKES: list[tuple[str, Edit, str, str]] = [
      "finite number"),
     ("bad choice", _set("wind.turbulence", "violent"), "wind.turbulence", "expected one of"),
     ("bad direction", _set("wind.direction", "cross"), "wind.direction", "expected one of"),
+    ("bad penetration", _set("wind.gust_penetration", "hul"), "wind.gust_penetration",
+     "expected one of"),
     ("bad gust axis", _set("wind.gusts", [{"start": {"value": 1, "unit": "s"},
                                            "ramp": {"value": 1, "unit": "s"},
                                            "amplitude": {"value": 1, "unit": "m/s"},

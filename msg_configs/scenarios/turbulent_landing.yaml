@@ -42,6 +42,12 @@ wind:
   mean_speed: {value: 4, unit: m/s}
   direction: head
   turbulence: light    # W20 = 15 kt (MIL-F-8785C light)
+  # the Dryden field frozen in the air and carried past the 75 m hull (Taylor's
+  # hypothesis), the hull feeling its area-weighted mean (airship_sim.wind): near the
+  # ground L_w = h is 3-30 m and a point gust drives the whole hull with eddies that
+  # cancel along it (sigma_w at touchdown 0.77 m/s as a point, 0.32 m/s as the mean);
+  # "point" is MODEL.md's point model
+  gust_penetration: hull
   sample_interval: {value: 0.1, unit: s}
   min_airspeed: {value: 1.5, unit: m/s, source: "MODEL.md: V = max(V_air, 1-2 m/s)"}
   seed: 1
