@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from .aerodynamics import profile_radius
 from .config import (
     QuantitySpec,
     _read_quantity,
@@ -34,7 +35,6 @@ from .config import (
 )
 from .errors import ConfigError
 from .gusts import W20_KT
-from .aerodynamics import profile_radius
 from .vehicle import HullConfig, VehicleConfig, load_vehicle
 from .wind import GustConfig, TurbulenceConfig, WindConfig
 

@@ -15,6 +15,7 @@ weights:
                     elevator that the cold SQP did not converge"}
   swivel_rate: {value: 0.1, unit: "1", note: "times (d mu/dt / rate limit)^2"}
   pitch_rate: {value: 100, unit: "1", note: "[s^2/rad^2] times q^2"}
+  pitch: {value: 0, unit: "1", note: "[1/rad^2] times theta^2 (level attitude all along)"}
   sink: {value: 1.0, unit: "1",
          note: "[s^2/m^2] times (dh/dt)^2: its minimum over a fixed descent is a steady one"}
   acceleration: {value: 100, unit: "1",
@@ -64,3 +65,12 @@ rti_gradient_weight: {value: 0.0, unit: "1",
 rti_anchor: true
 tracking_tol: {value: 1.0e-2, unit: "1", note: "||S||_inf of a cycle reported TRACKING"}
 resolve_period: {value: 0, unit: s, note: "0: a real-time iteration every control cycle"}
+pitch_stabiliser_frequency: {value: 0.35, unit: rad/s,
+                             note: "the pitch pendulum (25 s free) placed at this frequency
+                                    by the rear engine: lever + k_theta theta + k_q q, in the
+                                    plan and in the commands (0: off)"}
+pitch_stabiliser_damping: {value: 0.9, unit: "1"}
+gust_memory: {value: 20, unit: s,
+              note: "the plan's wind: the measured wind decaying to the mean over this
+                     integral time (Dryden L_u / V is 17-34 s on the default landing);
+                     0: the mean wind alone"}

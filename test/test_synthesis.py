@@ -141,7 +141,7 @@ def test_a_forced_solver_failure_is_survived_and_reported(landing, scenario):
     ctl.force_failure_at = {1}
     cmd = ctl.commands(rep.time, state)
     assert ctl.last_report.mode == "FORCED_FAILURE"
-    assert cmd == ctl.program_commands(rep.time)  # the last good program, within limits
+    assert cmd == ctl.program_commands(rep.time, state)  # the last good program, in limits
     cmd2 = ctl.commands(rep.time + 0.1, state)
     assert ctl.last_report.mode in ("SOLVED", "TRACKING", "NOT_CONVERGED")
     assert all(np.isfinite(v) for v in cmd2.values())

@@ -55,16 +55,19 @@ import numpy as np
 from numpy.typing import NDArray
 
 from airship_sim import dynamics as dyn
+from airship_sim.atmosphere import STANDARD_GRAVITY
 from airship_sim.config import integer, load_dataclass, quantity
 from airship_sim.scenario import Scenario, scenario_dir
 from airship_sim.simulation import segment_parameters
-from airship_sim.vehicle import MassProperties, drop_tank
+from airship_sim.vehicle import MassProperties, VehicleConfig, added_masses, drop_tank
 
 from .problem import LandingProblem, ProblemEvaluation, ProgramLayout, SynthesisWeights
 
-__all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthesis_config"]
+__all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthesis_config",
+           "pitch_stabiliser_gains"]
 
 FloatArray = NDArray[np.float64]
+_Q, _THETA = (dyn.STATE_NAMES.index(n) for n in ("q", "theta"))
 
 
 def _damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> FloatArray:
@@ -97,10 +100,12 @@ def _better(a: ProblemEvaluation, b: ProblemEvaluation, tol: float) -> bool:
 
 
 def _least_norm_correction(metric: FloatArray, ev: ProblemEvaluation) -> FloatArray:
-    """The step d of least d^T M d with S + J d = 0 at the evaluation ``ev``."""
+    """The step d of least d^T M d with S + J d = 0 at the evaluation ``ev`` (in the
+    least-squares sense when J M^-1 J^T is singular: a trial point where some terminal
+    condition has lost its sensitivity, e.g. a command at its clamp)."""
     jac = ev.constraint_jacobian
-    m_inv_jt = np.linalg.solve(metric, jac.T)
-    return -m_inv_jt @ np.linalg.solve(jac @ m_inv_jt, ev.constraints)
+    m_inv_jt = np.linalg.lstsq(metric, jac.T, rcond=None)[0]
+    return -m_inv_jt @ np.linalg.lstsq(jac @ m_inv_jt, ev.constraints, rcond=None)[0]
 
 
 @dataclass(frozen=True)
@@ -157,11 +162,47 @@ class SynthesisConfig:
     #: and terminal terms of I, so the optimality part of the step is too long)
     rti_gradient_weight: float = quantity("1", ge=0.0, le=1.0, default=0.0)
     rti_anchor: bool = True          # real-time iterations drawn to the cold start's A
+    #: weight of the change of the command histories in a real-time iteration's
+    #: metric (:meth:`DTLandingController._change_metric`)
+    rti_change_weight: float = quantity("1", ge=0.0, le=1e6, default=1.0)
     #: ||S||_inf of a real-time iteration reported TRACKING
     tracking_tol: float = quantity("1", gt=0.0, default=1e-2)
     #: time between re-solves [s] (0: every control cycle); between them the current
     #: program is applied
     resolve_period: float = quantity("s", ge=0.0, le=60.0, default=0.0)
+    #: the pitch stabiliser on the rear engine (:func:`pitch_stabiliser_gains`): the
+    #: closed-loop natural frequency of the pitch pendulum [rad/s] (0: off) and damping
+    pitch_stabiliser_frequency: float = quantity("rad/s", ge=0.0, le=5.0, default=0.35)
+    pitch_stabiliser_damping: float = quantity("1", ge=0.0, le=5.0, default=0.9)
+    #: the plan's wind: the measured wind (ControlInfo, the air data) decaying to the
+    #: mean wind over this integral time [s] (a half cosine of twice its length, the
+    #: expectation of a gust of that correlation time; Dryden's L_u / V is 17-34 s on
+    #: the default landing); 0: the mean wind alone
+    gust_memory: float = quantity("s", ge=0.0, le=600.0, default=20.0)
+
+
+def pitch_stabiliser_gains(vehicle: VehicleConfig, props: MassProperties, frequency: float,
+                           damping: float) -> tuple[float, float]:
+    """Gains (k_theta [1/rad], k_q [s/rad]) of the pitch stabiliser
+    lever_rear = program + k_theta theta + k_q q.
+
+    The rear engine, swivelled down at arm x_r aft of the CV, gives the pitch moment
+    -T_r x_r lever (nose down for thrust up). With the pitch inertia about the CV
+    I = I_O + A55 and the pendulum stiffness of the low CG, W z_G, the gains place the
+    pitch mode at ``frequency`` [rad/s] with ``damping``:
+    k_theta T_r |x_r| = I omega^2 - W z_G (not below 0), k_q T_r |x_r| = 2 zeta omega I.
+    T_r is the full-lever static thrust of one engine (the landing is flown near hover).
+    Returns (0, 0) for a frequency of 0.
+    """
+    if frequency <= 0.0:
+        return 0.0, 0.0
+    inertia = props.inertia_cv + added_masses(vehicle.hull).a55
+    stiffness = props.mass * STANDARD_GRAVITY * props.cg_z
+    arm = abs(vehicle.propulsion.rear_position[0])
+    moment = float(vehicle.propulsion.max_thrust_per_engine.y[0]) * arm
+    k_theta = max(inertia * frequency ** 2 - stiffness, 0.0) / moment
+    k_q = 2.0 * damping * frequency * inertia / moment
+    return k_theta, k_q
 
 
 def load_synthesis_config(path: str | Path | None = None) -> SynthesisConfig:
@@ -251,6 +292,10 @@ class DTLandingController:
         lim = scenario.actuator_limits
         #: the rear engine swivelled down (thrust up), within its range
         self._rear_down = min(math.pi / 2.0, lim.rear_swivel_max)
+        self._gust = (0.0, 0.0, 0.0)  # measured gust (u, w) [m/s] and its time [s]
+        self._k_pitch = pitch_stabiliser_gains(self.vehicle, base,
+                                               cfg.pitch_stabiliser_frequency,
+                                               cfg.pitch_stabiliser_damping)
         self._limits = {"mu": (lim.side_swivel_min, lim.side_swivel_max),
                         "lever": (lim.lever_min, lim.lever_max),
                         "rear_lever": (lim.lever_min, lim.lever_max),
@@ -293,9 +338,30 @@ class DTLandingController:
 
     def fixed_inputs(self) -> dict[str, float]:
         """The synthesis model's inputs that the program does not set: rear engine
-        off, mean wind (earth axes)."""
+        swivelled down, the wind (earth axes: mean wind plus the measured gust decaying,
+        :meth:`measure_wind`), the pitch stabiliser's gains."""
+        gu, gw, t_gust = self._gust
+        span = 2.0 * self.config.gust_memory
         return {"mu_rear_cmd": self._rear_down,
-                "ug0": self.wind[0], "wg0": self.wind[1]}
+                "ug0": self.wind[0] + gu, "wg0": self.wind[1] + gw,
+                "gust_t0": t_gust, "gust_duration": span,
+                "gust_omega": math.pi / span if span > 0.0 else 0.0,
+                "gust_u": -gu, "gust_w": -gw,
+                "k_pitch": self._k_pitch[0], "k_pitch_rate": self._k_pitch[1]}
+
+    def measure_wind(self, t: float, info: Any = None) -> None:
+        """Take the wind measured at t (``info.wind_u``, ``info.wind_w`` [m/s], earth
+        axes, as the ship's air data give it) for the plans of this cycle: with
+        ``gust_memory`` T_g > 0 the plan's wind starts at it and returns to the mean wind
+        along a half cosine of length 2 T_g (the model's analytic gust input), whose
+        integral T_g times the gust is the expected drift of a gust of integral time
+        T_g. Without a measurement, or with T_g = 0, the plan has the mean wind only."""
+        memory = self.config.gust_memory
+        if memory <= 0.0 or info is None or not hasattr(info, "wind_u"):
+            self._gust = (0.0, 0.0, t)
+            return
+        self._gust = (float(info.wind_u) - self.wind[0], float(info.wind_w) - self.wind[1],
+                      float(t))
 
     def _plan_parameters(self, props: MassProperties, altitude: float) -> FloatArray:
         """The airship parameters of a planning segment, as the simulator sets them:
@@ -378,6 +444,25 @@ class DTLandingController:
         block("mu", w.swivel_rate / rate_max ** 2, True)
         return h
 
+    def _change_metric(self, t: float, t_eff: float) -> FloatArray:
+        """Metric of a change of the command histories: rti_change_weight times the
+        integral over [t, T_eff] of sum_c (delta u_c / range_c)^2, exact for the
+        polynomial programs (the Gram matrix of their monomials). It gives every
+        coefficient a curvature (the running cost leaves the swivel's level free: it
+        weighs only its rate), so that a real-time iteration's least change is
+        bounded in every direction."""
+        lay = self.config.layout
+        sl = lay.slices()
+        s0 = (t_eff - t) / lay.t_ref
+        h = np.zeros((lay.size, lay.size))
+        for c, (lo, hi) in self._limits.items():
+            idx = range(sl[c].start, sl[c].stop)
+            for i_, i in enumerate(idx):
+                for j_, j in enumerate(idx):
+                    pw = i_ + j_
+                    h[i, j] += lay.t_ref * s0 ** (pw + 1) / (pw + 1) / (hi - lo) ** 2
+        return self.config.rti_change_weight * h
+
     def _solve(self, t: float, state: FloatArray, a0: FloatArray, max_iter: int,
                scheme: str = "sqp", exact_hessian: bool = False
                ) -> tuple[FloatArray, ProblemEvaluation, int, int, float]:
@@ -400,6 +485,8 @@ class DTLandingController:
         feasibility = scheme == "feasibility"
         t_eff = self.landing_time(t)
         hc = self._control_hessian(t, t_eff)
+        if rti:
+            hc = hc + self._change_metric(t, t_eff)
         a = a0.copy()
         ev = self.evaluate(a, t, state)
         n_eval = 1
@@ -634,7 +721,7 @@ class DTLandingController:
         self.last_report = report
         self.reports.append(report)
         self.a = a if self.a is None or mode != "HOLD" else self.a
-        return self.program_commands(t) if np.all(np.isfinite(a)) else self._hold()
+        return self.program_commands(t, x) if np.all(np.isfinite(a)) else self._hold()
 
     def _hold(self) -> dict[str, float]:
         lo = {"mu_side_cmd": self._limits["mu"][0], "lever_side_cmd": 0.0, "elevator": 0.0}
@@ -648,20 +735,27 @@ class DTLandingController:
             self.notify_ballast_drop()
         due = self.a is None or (not self.in_hold(t) and (
             self.config.resolve_period <= 0.0 or t >= self._next_solve - 1e-9))
+        x = np.asarray(state, dtype=float)
         if due:
-            out = self.commands(t, state)
+            self.measure_wind(t, info)
+            out = self.commands(t, x)
             self._next_solve = t + self.config.resolve_period
         else:
-            out = self.program_commands(t)
+            out = self.program_commands(t, x)
         return Command(side_swivel=out["mu_side_cmd"], side_lever=out["lever_side_cmd"],
                        rear_swivel=out["mu_rear_cmd"], rear_lever=out["lever_rear_cmd"],
                        elevator=out["elevator"])
 
-    def program_commands(self, t: float) -> dict[str, float]:
-        """The current program's commands at t, without re-solving."""
+    def program_commands(self, t: float, state: Any = None) -> dict[str, float]:
+        """The current program's commands at t, without re-solving; with the state, the
+        rear lever's pitch stabiliser (k_theta theta + k_q q) is added as in the plan."""
         a = self.a if self.a is not None else np.zeros(self.config.layout.size)
         t_eff = self.landing_time(t)
-        vals = self.config.layout.evaluate(a, t, t_eff)
+        vals = dict(self.config.layout.evaluate(a, t, t_eff))
+        if state is not None:
+            x = np.asarray(state, dtype=float)
+            vals["rear_lever"] = (vals["rear_lever"] + self._k_pitch[0] * float(x[_THETA])
+                                  + self._k_pitch[1] * float(x[_Q]))
         out = {}
         for c, key in (("mu", "mu_side_cmd"), ("lever", "lever_side_cmd"),
                        ("elevator", "elevator"), ("rear_lever", "lever_rear_cmd")):

@@ -133,6 +133,7 @@ class SynthesisWeights:
 
     Running cost Phi (per second): ``lever`` (side and rear lever)^2, ``elevator`` (de/de_max)^2,
     ``swivel_rate`` (dmu/dt / rate_max)^2, ``pitch_rate`` q^2 [s^2/rad^2],
+    ``pitch`` theta^2 [1/rad^2] (level attitude all along, not only at T),
     ``sink`` (dh/dt)^2 [s^2/m^2] (its minimum over a fixed descent is a steady
     descent), ``acceleration`` (du/dt^2 + dw/dt^2) [s^4/m^2] (smooth
     deceleration), ``limits`` the squared excess of a command over its limit
@@ -146,6 +147,7 @@ class SynthesisWeights:
     elevator: float = quantity("1", ge=0.0, default=1.0)
     swivel_rate: float = quantity("1", ge=0.0, default=1e-1)
     pitch_rate: float = quantity("1", ge=0.0, default=100.0)      # [s^2/rad^2]
+    pitch: float = quantity("1", ge=0.0, default=0.0)             # [1/rad^2]
     sink: float = quantity("1", ge=0.0, default=1.0)              # [s^2/m^2]
     acceleration: float = quantity("1", ge=0.0, default=100.0)    # [s^4/m^2]
     limits: float = quantity("1", ge=0.0, default=100.0)
@@ -161,6 +163,7 @@ class SynthesisWeights:
         """The running-cost weights as the synthesis model's inputs."""
         return {"w_lever": self.lever, "w_elevator": self.elevator,
                 "w_swivel_rate": self.swivel_rate, "w_pitch_rate": self.pitch_rate,
+                "w_pitch": self.pitch,
                 "w_sink": self.sink, "w_acceleration": self.acceleration,
                 "w_limits": self.limits}
 
@@ -204,6 +207,9 @@ _MODEL_CACHE: dict[tuple[Any, ...], tuple[dt.Model, tuple[str, ...]]] = {}
 
 
 _WEIGHT_INPUTS = tuple(SynthesisWeights().running_inputs())
+#: the airship model's analytic 1-cosine gust: in the plan, the measured gust decaying
+#: to the mean wind (DTLandingController.fixed_inputs)
+_GUST_INPUTS = ("gust_t0", "gust_duration", "gust_omega", "gust_u", "gust_w")
 
 
 def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
@@ -221,7 +227,7 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
     slices = layout.slices()
     names = layout.names
     inputs = ("t_land", "inv_t_ref", *names, "mu_rear_cmd", "ug0", "wg0", "level_altitude",
-              *_WEIGHT_INPUTS)
+              "k_pitch", "k_pitch_rate", *_GUST_INPUTS, *_WEIGHT_INPUTS)
     base_inputs = base.input_names
 
     def program(u: dt.Vars, c: str, sigma: Any) -> Any:
@@ -242,18 +248,23 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
             acc = acc * sigma + coeffs[j] * j
         return -acc * u.inv_t_ref
 
-    def commands(t: Any, u: dt.Vars) -> dict[str, Any]:
+    def commands(t: Any, x: dt.Vars, u: dt.Vars) -> dict[str, Any]:
         sigma = (u.t_land - t) * u.inv_t_ref
+        # the pitch stabiliser: the rear engine (swivelled down, aft of the CV) adds
+        # k_pitch theta + k_pitch_rate q to its program (nose up -> more thrust up at the
+        # tail), the same law the controller applies (pitch_stabiliser_gains)
         return {"mu_side_cmd": program(u, "mu", sigma),
                 "lever_side_cmd": program(u, "lever", sigma),
                 "elevator": program(u, "elevator", sigma),
                 "mu_rear_cmd": u.mu_rear_cmd,
-                "lever_rear_cmd": program(u, "rear_lever", sigma),
+                "lever_rear_cmd": (program(u, "rear_lever", sigma) + u.k_pitch * x.theta
+                                   + u.k_pitch_rate * x.q),
                 "ug0": u.ug0, "ug1": 0.0, "wg0": u.wg0, "wg1": 0.0, "t_ref": 0.0,
+                **{g: u[g] for g in _GUST_INPUTS},
                 "sigma": sigma}
 
     def rhs(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
-        cmd = commands(t, u)
+        cmd = commands(t, x, u)
         # inputs the program does not set (e.g. disturbance inputs) are zero in the plan
         ub = dt.Vars(base_inputs, [cmd.get(n, 0.0) for n in base_inputs])
         return base.rhs(t, x, ub, p)
@@ -262,7 +273,7 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
         return dt.where(value, value * value, 0.0)
 
     def cost(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
-        cmd = commands(t, u)
+        cmd = commands(t, x, u)
         # the same rhs nodes as the dynamics (merged in the graph): accelerations
         f = rhs(t, x, u, p)
         du, dw, hdot = f[0], f[1], -f[4]
@@ -275,6 +286,7 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
                 + excess_squared(el - 1.0) + excess_squared(-1.0 - el))
         return [u.w_lever * (lever * lever + rear * rear) + u.w_elevator * el * el
                 + u.w_swivel_rate * rate * rate + u.w_pitch_rate * x.q * x.q
+                + u.w_pitch * x.theta * x.theta
                 + u.w_sink * hdot * hdot + u.w_acceleration * (du * du + dw * dw)
                 + u.w_limits * over]
 
