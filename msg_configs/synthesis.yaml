@@ -65,10 +65,12 @@ rti_gradient_weight: {value: 0.0, unit: "1",
 rti_anchor: true
 tracking_tol: {value: 1.0e-2, unit: "1", note: "||S||_inf of a cycle reported TRACKING"}
 resolve_period: {value: 0, unit: s, note: "0: a real-time iteration every control cycle"}
-pitch_stabiliser_frequency: {value: 0.35, unit: rad/s,
+pitch_stabiliser_frequency: {value: 0, unit: rad/s,
                              note: "the pitch pendulum (25 s free) placed at this frequency
                                     by the rear engine: lever + k_theta theta + k_q q, in the
-                                    plan and in the commands (0: off)"}
+                                    plan and in the commands (0: off). 0.35 halved the pitch
+                                    at touchdown in light turbulence on 4 seeds but its cold
+                                    start fails on the short landing (touchdown at 10 s)"}
 pitch_stabiliser_damping: {value: 0.9, unit: "1"}
 gust_memory: {value: 20, unit: s,
               note: "the plan's wind: the measured wind decaying to the mean over this

@@ -172,7 +172,7 @@ class SynthesisConfig:
     resolve_period: float = quantity("s", ge=0.0, le=60.0, default=0.0)
     #: the pitch stabiliser on the rear engine (:func:`pitch_stabiliser_gains`): the
     #: closed-loop natural frequency of the pitch pendulum [rad/s] (0: off) and damping
-    pitch_stabiliser_frequency: float = quantity("rad/s", ge=0.0, le=5.0, default=0.35)
+    pitch_stabiliser_frequency: float = quantity("rad/s", ge=0.0, le=5.0, default=0.0)
     pitch_stabiliser_damping: float = quantity("1", ge=0.0, le=5.0, default=0.9)
     #: the plan's wind: the measured wind (ControlInfo, the air data) decaying to the
     #: mean wind over this integral time [s] (a half cosine of twice its length, the

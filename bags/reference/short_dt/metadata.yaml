@@ -2,11 +2,33 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 2246526851
+    nanoseconds: 4103379623
   starting_time:
-    nanoseconds_since_epoch: 1797070560368543462
-  message_count: 2387
+    nanoseconds_since_epoch: 1797073353010982883
+  message_count: 2392
   topics_with_message_count:
+  - topic_metadata:
+      name: /clock
+      type: rosgraph_msgs/msg/Clock
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 9223372036
+          nsec: 854775807
+        lifespan:
+          sec: 9223372036
+          nsec: 854775807
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 9223372036
+          nsec: 854775807
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
+    message_count: 296
   - topic_metadata:
       name: /airship/actuators
       type: sensor_msgs/msg/JointState
@@ -28,7 +50,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
-    message_count: 295
+    message_count: 296
   - topic_metadata:
       name: /airship/events
       type: std_msgs/msg/String
@@ -94,7 +116,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-    message_count: 295
+    message_count: 296
   - topic_metadata:
       name: /airship/sim_diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
@@ -138,29 +160,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-    message_count: 295
-  - topic_metadata:
-      name: /clock
-      type: rosgraph_msgs/msg/Clock
-      serialization_format: cdr
-      offered_qos_profiles:
-      - history: unknown
-        depth: 0
-        reliability: reliable
-        durability: volatile
-        deadline:
-          sec: 9223372036
-          nsec: 854775807
-        lifespan:
-          sec: 9223372036
-          nsec: 854775807
-        liveliness: automatic
-        liveliness_lease_duration:
-          sec: 9223372036
-          nsec: 854775807
-        avoid_ros_namespace_conventions: false
-      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
-    message_count: 295
+    message_count: 296
   - topic_metadata:
       name: /airship/actuator_cmd
       type: sensor_msgs/msg/JointState
@@ -182,7 +182,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
-    message_count: 295
+    message_count: 296
   - topic_metadata:
       name: /controller/diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
@@ -234,16 +234,16 @@ rosbag2_bagfile_information:
   files:
   - path: short_dt_0.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797070560368543462
+      nanoseconds_since_epoch: 1797073353010982883
     duration:
-      nanoseconds: 2246526851
-    message_count: 2387
+      nanoseconds: 4103379623
+    message_count: 2392
   custom_data:
-    messages_received: '2387'
-    messages_written: '2387'
+    messages_received: '2392'
+    messages_written: '2392'
     messages_dropped: '0'
     messages_lost: '0'
     queue_overflows: '0'
     write_errors: '0'
-    max_writer_backlog: '13'
+    max_writer_backlog: '12'
   ros_distro: jazzy
