@@ -31,7 +31,20 @@ terms). The program is written in absolute time, so the previous A is the
 right first guess, and the step is the least change of it that restores
 S(A) = 0 after the disturbance of the last cycle (one evaluation a cycle: the
 cost of the feedback law is that of one propagation with sensitivities).
-``real_time_iteration=False`` iterates every cycle to convergence instead.
+"Least change" is measured in the model Hessian plus the integral of the squared
+change of every command history relative to its range (``rti_change_weight``): the
+running cost weighs the swivel only by its rate, so without the second term the
+swivel's level had no curvature and one step under turbulence moved the program
+from 64 to 237 deg. ``real_time_iteration=False`` iterates every cycle to
+convergence instead.
+
+The plan's wind: the air moves with the mean wind plus the gust measured now (the
+ship's air data, ``ControlInfo.wind_u/_w``), which returns to the mean along a half
+cosine over twice ``gust_memory`` (the expectation of a gust of that integral time),
+so the plan starts from the true air-relative velocity without carrying the gust to
+the touchdown. An optional pitch stabiliser (``pitch_stabiliser_frequency``) adds
+k_theta theta + k_q q to the rear engine's program, in the plan's model and in the
+commands alike.
 
 Terminal phase: ``terminal_floor`` seconds before T the touchdown time is
 frozen and the horizon shrinks with it (a horizon that kept receding would keep
