@@ -106,16 +106,24 @@ def test_jacobian_of_terminal_conditions_matches_central_differences(landing, sc
     grad = ev.cost_gradient
     checked = 0
     for j in range(a.size):
-        step = 1e-5 * max(1.0, abs(a[j]))
-        ap, am = a.copy(), a.copy()
-        ap[j] += step
-        am[j] -= step
-        ep, em = _evaluate(ctl, ap, t, state), _evaluate(ctl, am, t, state)
-        if not (ep.ok and em.ok):
+        # central differences at h and h/2, Richardson-extrapolated (error O(h^4)): the
+        # contact time moves by about 0.2 s for h = 1e-5, and its curvature alone left
+        # errors of 1e-4 in plain central differences
+        diffs = []
+        for step in (1e-5 * max(1.0, abs(a[j])), 0.5e-5 * max(1.0, abs(a[j]))):
+            ap, am = a.copy(), a.copy()
+            ap[j] += step
+            am[j] -= step
+            ep, em = _evaluate(ctl, ap, t, state), _evaluate(ctl, am, t, state)
+            if not (ep.ok and em.ok):
+                break
+            diffs.append(((ep.constraints - em.constraints) / (2 * step),
+                          (ep.cost - em.cost) / (2 * step)))
+        if len(diffs) < 2:
             continue
         checked += 1
-        fd = (ep.constraints - em.constraints) / (2 * step)
-        fd_cost = (ep.cost - em.cost) / (2 * step)
+        fd = (4.0 * diffs[1][0] - diffs[0][0]) / 3.0
+        fd_cost = (4.0 * diffs[1][1] - diffs[0][1]) / 3.0
         scale = np.maximum(np.abs(fd), 1e-3 * np.max(np.abs(jac), axis=1))
         assert np.all(np.abs(jac[:, j] - fd) <= 1e-6 * scale + 1e-9), (j, jac[:, j], fd)
         assert grad[j] == pytest.approx(fd_cost, rel=1e-5, abs=1e-8)
