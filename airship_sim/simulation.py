@@ -293,9 +293,11 @@ class _DTBackend(_Backend):
     step's Taylor polynomial inside the compiled propagation, so a leg is one engine call
     however long it is."""
 
-    def __init__(self, model: dt.Model, gear: tuple[tuple[int, int], ...], tol: float) -> None:
+    def __init__(self, model: dt.Model, gear: tuple[tuple[int, int], ...], tol: float,
+                 order: int | None = None) -> None:
         super().__init__(model, gear)
         self.tol = tol
+        self.order = order
         self._ig: dt.TaylorIntegrator | None = None
         self._x_last: FloatArray | None = None
         self._u_last: FloatArray | None = None
@@ -305,7 +307,7 @@ class _DTBackend(_Backend):
                   p: FloatArray, level: float | None) -> _Leg:
         if self._ig is None:
             self._ig = dt.TaylorIntegrator(self.model, x, time=t0, inputs=u, params=p,
-                                           tol=self.tol)
+                                           tol=self.tol, order=self.order)
             self._u_last, self._p_last = u, p
         ig = self._ig
         if self._x_last is None or ig.time != t0 or not np.array_equal(self._x_last, x):
@@ -423,7 +425,10 @@ class AirshipSimulator:
     integrator:
         ``"dt"`` (default), ``"rk4"`` or ``"dop853"``.
     tol:
-        DT tolerance (order by Jorba-Zou). ``rk4_step`` [s]: the RK4 step.
+        DT tolerance (order by Jorba-Zou). ``order``: the DT order instead, the step
+        then chosen from ``tol`` at that order (:class:`~airship_dt_control.dt.
+        TaylorIntegrator`'s adaptive mode at a given order). ``rk4_step`` [s]: the RK4
+        step.
         ``rtol``/``atol``: DOP853 tolerances; ``dop853_rhs``: ``"compiled"`` or
         ``"python"`` (see :mod:`airship_sim.comparators`).
 
@@ -433,7 +438,7 @@ class AirshipSimulator:
 
     def __init__(self, scenario: Scenario, *, integrator: str = "dt", tol: float = 1e-12,
                  rk4_step: float = 0.05, rtol: float = 1e-12, atol: float = 1e-12,
-                 dop853_rhs: str = "compiled") -> None:
+                 dop853_rhs: str = "compiled", order: int | None = None) -> None:
         if integrator not in _INTEGRATORS:
             raise ValueError(f"integrator must be one of {', '.join(_INTEGRATORS)}, "
                              f"got {integrator!r}")
@@ -448,7 +453,7 @@ class AirshipSimulator:
         self._pidx = pidx
         self._backend: _Backend
         if integrator == "dt":
-            self._backend = _DTBackend(self.model, gear, tol)
+            self._backend = _DTBackend(self.model, gear, tol, order)
         elif integrator == "rk4":
             self._backend = _RK4Backend(self.model, gear, rk4_step)
         else:
@@ -821,7 +826,7 @@ def simulate(scenario: Scenario, controller: Controller | None = None, *,
              integrator: str = "dt", tol: float = 1e-12, rk4_step: float = 0.05,
              rtol: float = 1e-12, atol: float = 1e-12, dop853_rhs: str = "compiled",
              max_time: float | None = None, record: bool = True,
-             ticks: str = "control") -> SimulationResult:
+             ticks: str = "control", order: int | None = None) -> SimulationResult:
     """Closed-loop simulation of ``scenario``: ``controller(t, state, info) -> Command``
     is called at every tick (default: the scenario's ``open_loop`` command or schedule).
     Runs until touchdown or ``max_time`` (default: the scenario's).
@@ -830,11 +835,12 @@ def simulate(scenario: Scenario, controller: Controller | None = None, *,
     only at segment boundaries and schedule changes (:func:`tick_times`: open-loop runs
     without turbulence, where the integrator then takes its natural steps). With
     ``record`` False only the final state and the events are kept (benchmarks).
+    ``order``: the DT order at ``tol`` (see :class:`AirshipSimulator`).
     """
     if controller is None:
         controller = open_loop_controller(scenario)
     sim = AirshipSimulator(scenario, integrator=integrator, tol=tol, rk4_step=rk4_step,
-                           rtol=rtol, atol=atol, dop853_rhs=dop853_rhs)
+                           rtol=rtol, atol=atol, dop853_rhs=dop853_rhs, order=order)
     t_max = scenario.max_time if max_time is None else max_time
     grid = tick_times(scenario, ticks, t_max)
     wall0 = _time.perf_counter()

@@ -13,8 +13,11 @@ One step (``_step``):
    paper, ``X(k+1) = F(k) / (k+1)`` at unit scale), with their forward-mode
    derivatives when asked for (``_jet_both``: the primal recurrence at order
    k and the derivatives' at k - 1 interleaved);
-2. the step h comes from the Jorba-Zou rule (adaptive mode) or is given
-   (fixed mode, as the paper's segments);
+2. the step h comes from the Jorba-Zou rule (adaptive mode, ``h_fixed`` 0:
+   order from tol, step from the radius of convergence), from the tolerance
+   at a given order (adaptive mode at a given order, ``h_fixed`` < 0:
+   :func:`_tol_step`) or is given (fixed mode, ``h_fixed`` > 0, as the
+   paper's segments);
 3. the step is shortened to the first zero of any switching condition
    (x|x|, where) and of any terminal event, located on the polynomial;
 4. the new state is the spectrum summed at h (eq. 11), by Horner's rule;
@@ -243,6 +246,38 @@ def _jorba_zou(c, order):
 
 
 @njit(cache=True)
+def _tol_step(c, order, tol):
+    """Step size for a given order and tolerance (the step size control of Jorba &
+    Zou 2005 with the order given instead of taken from tol): the step at which the
+    last two terms of the series are as large as the tolerance,
+    h = min over k in {p-1, p} of (tol max(1, |x|_inf) / |c_k|_inf)^(1/k),
+    times the same safety factor exp(-0.7 / (p - 1)) as :func:`_jorba_zou`.
+
+    Equivalently h = rho_k tol^(1/k) with the radius estimates rho_k of
+    :func:`_jorba_zou`: at the order that the Jorba-Zou rule takes from tol
+    (tol ~ e^(-2 (p - 1))), tol^(1/k) ~ e^-2 and both rules agree; at a higher
+    order the step is a larger fraction of the radius."""
+    xmax = 0.0
+    for s in range(NX_CTRL):
+        v = abs(c[STATE_ROWS[s], 0])
+        if v > xmax:
+            xmax = v
+    eps = tol * (xmax if xmax > 1.0 else 1.0)
+    h = math.inf
+    for k in (order - 1, order):
+        cm = 0.0
+        for s in range(NX_CTRL):
+            v = abs(c[STATE_ROWS[s], k])
+            if v > cm:
+                cm = v
+        if cm > 0.0:
+            r = (eps / cm) ** (1.0 / k)
+            if r < h:
+                h = r
+    return h * math.exp(-0.7 / (order - 1))
+
+
+@njit(cache=True)
 def _load_state(c, d, nd, x, xd, t):
     for s in range(NX):
         r = STATE_ROWS[s]
@@ -286,7 +321,12 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
         else:
             _jet(c, order, sw, lock)
         # 2. step size
-        h = h_fixed if h_fixed > 0.0 else _jorba_zou(c, order)
+        if h_fixed > 0.0:
+            h = h_fixed
+        elif h_fixed < 0.0:
+            h = _tol_step(c, order, tol)
+        else:
+            h = _jorba_zou(c, order)
         if not (h > 0.0) or math.isnan(h):
             return 3, 0.0, -1, n_ev
         last = False

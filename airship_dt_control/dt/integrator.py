@@ -6,7 +6,9 @@ spectrum (its dense output). Each step computes the spectra of the model's
 spectral model (eq. 9 of the paper) in a compiled kernel, chooses the step
 
 * adaptively, order ``p = ceil(-ln(tol)/2 + 1)`` and step by the Jorba-Zou
-  rule (no step is ever rejected), or
+  rule (no step is ever rejected),
+* adaptively at a given order: the step at which the series' last two terms
+  meet tol (the same step size control with the order not tied to tol), or
 * fixed, a given order and step (as the paper's segments of length T_i),
 
 shortens it to the first zero of a switching condition or a terminal event
@@ -192,7 +194,15 @@ class TaylorIntegrator:
         dict by name). They can be changed between calls without recompiling.
     tol:
         Tolerance of the adaptive mode (relative above 1, absolute below);
-        it sets the order (Jorba-Zou).
+        alone it sets the order and the step (Jorba-Zou rule), default 1e-12.
+    order:
+        With ``tol`` (and no ``fixed_step``): the adaptive mode at this order,
+        the step chosen so that the series' last two terms meet tol,
+        ``h = min_k (tol max(1, |x|) / |c_k|)^(1/k)``, k = p - 1, p, times the
+        Jorba-Zou safety factor ``exp(-0.7 / (p - 1))``. When the cost of a
+        step grows about linearly with the order, an order above the
+        Jorba-Zou one (and so a step closer to the radius of convergence)
+        costs less for the same tolerance.
     order, fixed_step:
         Fixed-step mode: both given, the paper's segments (h = T_i) of that
         order. ``tol`` is then ignored.
@@ -201,27 +211,39 @@ class TaylorIntegrator:
     def __init__(self, model: Model, state: ArrayLike, *, time: float = 0.0,
                  inputs: ArrayLike | dict[str, float] | None = None,
                  params: ArrayLike | dict[str, float] | None = None,
-                 tol: float = 1e-12, order: int | None = None,
+                 tol: float | None = None, order: int | None = None,
                  fixed_step: float | None = None) -> None:
         if not isinstance(model, Model):
             raise TypeError(f"model must be a dt.Model, got {type(model).__name__}")
         self.model = model
         self._kernel: Kernel = model.kernel()
-        if fixed_step is not None or order is not None:
-            if fixed_step is None or order is None:
-                raise ValueError("the fixed-step mode needs both fixed_step and order")
+        if order is not None and not (isinstance(order, int) and not isinstance(order, bool)
+                                      and 2 <= order <= 60):
+            raise ValueError(f"order must be an integer in [2, 60], got {order!r}")
+        if fixed_step is not None:
+            if order is None:
+                raise ValueError("the fixed-step mode needs both fixed_step and order "
+                                 f"(fixed_step={fixed_step!r} without an order)")
             if not (math.isfinite(fixed_step) and fixed_step > 0.0):
                 raise ValueError(f"fixed_step must be finite and > 0, got {fixed_step!r}")
-            if not (isinstance(order, int) and 2 <= order <= 60):
-                raise ValueError(f"order must be an integer in [2, 60], got {order!r}")
             self._order = order
             self._h_fixed = float(fixed_step)
+        elif tol is not None and not (isinstance(tol, (int, float))
+                                      and not isinstance(tol, bool) and 0.0 < tol < 1.0):
+            raise ValueError(f"tol must be in (0, 1), got {tol!r}")
+        elif order is not None:
+            if tol is None:
+                raise ValueError(f"order={order!r} alone: give tol too (the adaptive mode at a "
+                                 "given order) or fixed_step (the fixed-step mode needs both "
+                                 "fixed_step and order)")
+            self._order = order
+            self._h_fixed = -1.0  # the kernel's flag: the step from tol at this order
         else:
-            if not (isinstance(tol, (int, float)) and 0.0 < tol < 1.0):
-                raise ValueError(f"tol must be in (0, 1), got {tol!r}")
+            if tol is None:
+                tol = 1e-12
             self._order = taylor_order(float(tol))
             self._h_fixed = 0.0
-        self.tol = float(tol)
+        self.tol = 1e-12 if tol is None else float(tol)
         self._x = np.zeros(self._kernel.n_integrated)
         self.state = state  # validated by the setter
         if not math.isfinite(time):
@@ -547,13 +569,15 @@ class TaylorIntegrator:
 
 def propagate_batch(model: Model, states: ArrayLike, t_final: float, *, time: float = 0.0,
                     inputs: ArrayLike | None = None, params: ArrayLike | None = None,
-                    tol: float = 1e-12, max_steps: int = 1_000_000
+                    tol: float = 1e-12, max_steps: int = 1_000_000,
+                    order: int | None = None
                     ) -> tuple[FloatArray, NDArray[np.int64], FloatArray]:
     """Propagate many trajectories in one compiled call.
 
     ``states`` (N, n_states); ``inputs`` / ``params`` either one vector for all
-    or one row per trajectory. Returns (final states (N, n_states), outcomes
-    (N,), final times (N,)).
+    or one row per trajectory; ``order``: the adaptive mode at that order (as
+    :class:`TaylorIntegrator`'s), else the Jorba-Zou rule. Returns (final states
+    (N, n_states), outcomes (N,), final times (N,)).
     """
     k = model.kernel()
     xs = np.array(states, dtype=float)
@@ -584,6 +608,9 @@ def propagate_batch(model: Model, states: ArrayLike, t_final: float, *, time: fl
     p = rows(params, model.n_params, "params", model.param_names)
     if not (0.0 < tol < 1.0):
         raise ValueError(f"tol must be in (0, 1), got {tol!r}")
+    if order is not None and not (isinstance(order, int) and not isinstance(order, bool)
+                                  and 2 <= order <= 60):
+        raise ValueError(f"order must be an integer in [2, 60], got {order!r}")
     if not (math.isfinite(t_final) and t_final >= time):
         raise ValueError(f"t_final {t_final!r} must be finite and not before time {time!r}")
     x_all = np.zeros((n, k.n_integrated))
@@ -594,6 +621,7 @@ def propagate_batch(model: Model, states: ArrayLike, t_final: float, *, time: fl
     out_t = np.zeros(n)
     fn = k.module._propagate_batch
     with nullcontext() if fn.overloads else slp_vectorize():  # compiles on first use
-        fn(x_all, p_all, float(time), float(t_final), float(tol), 0.0, taylor_order(tol),
+        fn(x_all, p_all, float(time), float(t_final), float(tol),
+           0.0 if order is None else -1.0, taylor_order(tol) if order is None else order,
            max_steps, np.ones(max(k.n_switches, 1)), out_info, out_t)
     return x_all[:, : model.n_states].copy(), out_info[:, 0].copy(), out_t
