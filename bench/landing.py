@@ -70,6 +70,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -82,6 +83,28 @@ __all__ = ["bench_landing", "bench_run"]
 
 #: one tolerance per Taylor order p = 8 ... 19, loosest first (taylor_order(tol) == p)
 _DT_TOLS = tuple(math.exp(-2.0 * (p - 1) + 1e-6) for p in range(8, 20))
+#: the orders of the adaptive mode at a given order, and its tolerances (loosest first,
+#: half decades)
+_DT_ORDERS = (12, 14, 16, 18, 20, 22, 24, 28, 32)
+_DT_GIVEN_TOLS = tuple(10.0 ** (-0.5 * j) for j in range(12, 33))
+
+
+@dataclass(frozen=True)
+class _DTSetting:
+    """One setting of the DT: tol alone (the Jorba-Zou rule: tol sets the order) or
+    order and tol (the adaptive mode at a given order)."""
+
+    tol: float
+    order: int | None = None
+
+    def kwargs(self) -> dict[str, Any]:
+        return {"tol": self.tol} if self.order is None else {"tol": self.tol,
+                                                              "order": self.order}
+
+    def label(self) -> str:
+        if self.order is None:
+            return f"DT tol {self.tol:.3g} (JZ, p={taylor_order(self.tol)})"
+        return f"DT p={self.order} tol {self.tol:.3g}"
 
 
 def _best(fn: Callable[[], Any], repeats: int) -> float:
@@ -126,13 +149,26 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
 
     rows: list[tuple[str, float, float, int]] = []
 
-    def dt_for(target: float, ref: np.ndarray) -> tuple[float, float, float, int]:
-        for tol in _DT_TOLS:
-            fn = run("dt", tol=tol)
-            x, n = fn()
-            if err(x, ref) <= target:
-                return tol, err(x, ref), _best(fn, repeats), n
-        raise RuntimeError(f"DT does not reach {target:g}")
+    def dt_for(target: float, ref: np.ndarray
+               ) -> tuple[_DTSetting, float, float, int, list[tuple[_DTSetting, float, int]]]:
+        """The cheapest DT setting that reaches target: per family (the Jorba-Zou rule;
+        each given order) the loosest tolerance that reaches it, timed; the fastest of
+        them timed again (its time is not the minimum over the candidates' noise)."""
+        families = [[_DTSetting(tol) for tol in _DT_TOLS]]
+        families += [[_DTSetting(tol, p) for tol in _DT_GIVEN_TOLS] for p in _DT_ORDERS]
+        cands: list[tuple[_DTSetting, float, int]] = []
+        for fam in families:
+            for st in fam:
+                x, n = run("dt", **st.kwargs())()
+                if err(x, ref) <= target:
+                    cands.append((st, _best(run("dt", **st.kwargs()), repeats), n))
+                    break
+        if not cands:
+            raise RuntimeError(f"DT does not reach {target:g}")
+        best = min(cands, key=lambda c: c[1])[0]
+        fn = run("dt", **best.kwargs())
+        x, n = fn()
+        return best, err(x, ref), _best(fn, repeats), n, cands
 
     def rk4_for(target: float, ref: np.ndarray) -> tuple[float, float, float, int]:
         span = 2.0  # steps of span / n seconds, n found by bisection
@@ -154,14 +190,12 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
         x, n = fn()
         return span / hi, err(x, ref), _best(fn, repeats), n
 
-    tol8, e_dt8, t_dt8, n_dt8 = dt_for(1e-8, x_dop13)
-    rows.append((f"DT tol {tol8:.3g} p={taylor_order(tol8)} (1e-8 vs DOP853)", e_dt8, t_dt8,
-                 n_dt8))
+    st8, e_dt8, t_dt8, n_dt8, cands8 = dt_for(1e-8, x_dop13)
+    rows.append((f"{st8.label()} (1e-8 vs DOP853)", e_dt8, t_dt8, n_dt8))
     h8, e_rk8, t_rk8, n_rk8 = rk4_for(1e-8, x_dop13)
     rows.append((f"RK4 h = {h8:.4g} s (1e-8 vs DOP853)", e_rk8, t_rk8, n_rk8))
-    tol12, e_dt12, t_dt12, n_dt12 = dt_for(1e-12, x_hi)
-    rows.append((f"DT tol {tol12:.3g} p={taylor_order(tol12)} (1e-12 vs DT 1e-16)", e_dt12,
-                 t_dt12, n_dt12))
+    st12, e_dt12, t_dt12, n_dt12, cands12 = dt_for(1e-12, x_hi)
+    rows.append((f"{st12.label()} (1e-12 vs DT 1e-16)", e_dt12, t_dt12, n_dt12))
     h12, e_rk12, t_rk12, n_rk12 = rk4_for(1e-12, x_hi)
     rows.append((f"RK4 h = {h12:.4g} s (1e-12 vs DT 1e-16)", e_rk12, t_rk12, n_rk12))
     x_rk_fine, _ = run("rk4", rk4_step=h12 / 4.0)()
@@ -187,11 +221,18 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
         # the cost of one DT step in RK4 right-hand-side evaluations (4 per RK4 step, at
         # the RK4 run's own time per evaluation), and the ratio that the step counts and
         # this cost give
-        for level, t_dt, n_dt, t_rk, n_rk in (("1e-8", t_dt8, n_dt8, t_rk8, n_rk8),
-                                              ("1e-12", t_dt12, n_dt12, t_rk12, n_rk12)):
-            per_step = (t_dt / n_dt) / (t_rk / (4 * n_rk))
+        for level, t_dt, n_dt, t_rk, n_rk, cands in (
+                ("1e-8", t_dt8, n_dt8, t_rk8, n_rk8, cands8),
+                ("1e-12", t_dt12, n_dt12, t_rk12, n_rk12, cands12)):
+            t_rhs = t_rk / (4 * n_rk)  # the RK4 run's own time per evaluation
+            per_step = (t_dt / n_dt) / t_rhs
             print(f"  at {level}: one DT step costs {per_step:.1f} RK4 rhs evaluations; "
                   f"RK4 takes {4 * n_rk / n_dt:.0f} evaluations per DT step")
+            print(f"    DT settings that reach {level} (the loosest tol per family): "
+                  "time [ms], steps, step cost [RK4 rhs]")
+            for st, t_c, n_c in cands:
+                print(f"      {st.label():34s} {1e3 * t_c:7.2f} {n_c:6d} "
+                      f"{(t_c / n_c) / t_rhs:6.1f}")
         for key, v in out.items():
             print(f"  {key:30s} {v:8.2f}")
     return out

@@ -9,6 +9,8 @@ Jorba-Zou step size control with the order not taken from tol). The tests check
 * that a higher order at the same tol takes fewer, longer steps (the step is a
   larger fraction of the radius of convergence), and that at the Jorba-Zou order
   the step is close to the Jorba-Zou rule's;
+* the stability bound: a fast lag that has decayed (to exactly its limit) no longer
+  holds the step;
 * that the default (order from tol) is unchanged and bad input names the bad value.
 """
 
@@ -85,6 +87,35 @@ def test_forced_system_against_dop853(order: int) -> None:
     ta = dt.TaylorIntegrator(FORCED, x0, params={"a": a}, tol=1e-13, order=order)
     res = ta.propagate_until(t_end)
     np.testing.assert_allclose(res.state, ref.y[:, -1], rtol=1e-11, atol=1e-11)
+
+
+def _lag_rhs(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> list[Any]:
+    return [(p.c - x.x) / p.tau, dt.sin(0.05 * t)]
+
+
+#: a fast first-order lag (an actuator: tau = 0.5 s) beside a slow state
+LAG = dt.Model(_lag_rhs, ("x", "y"), (), ("c", "tau"), name="lag_beside_slow")
+
+
+@pytest.mark.parametrize("order", [12, 20, 30])
+def test_a_decayed_fast_lag_does_not_hold_the_step(order: int) -> None:
+    """The lag x -> c decays as exp(-t / tau): in floating point it reaches c exactly.
+    The stability bound keeps the step inside the Taylor polynomial's stability interval
+    while the lag's deviation is nonzero, so that it decays (to exactly 0, as the exact
+    solution rounded), and the step is then set by the slow state alone; on the
+    magnitude test alone the deviation would settle where the series amplifies it
+    neither up nor down (the Jorba-Zou run: a deviation of some 1e-14, steps held at
+    the stability interval, 3.7 s at order 17)."""
+    c, t_end = 1.0471975511965976, 200.0
+    ta = dt.TaylorIntegrator(LAG, [1.3, 0.0], params={"c": c, "tau": 0.5}, tol=1e-12,
+                             order=order)
+    res = ta.propagate_until(t_end)
+    assert res.state[0] == c
+    assert res.state[1] == pytest.approx((1.0 - math.cos(0.05 * t_end)) / 0.05, abs=1e-11)
+    jz = dt.TaylorIntegrator(LAG, [1.3, 0.0], params={"c": c, "tau": 0.5}, tol=1e-12)
+    res_jz = jz.propagate_until(t_end)
+    assert res.n_steps < res_jz.n_steps
+    assert res.h_max > 2.0 * res_jz.h_max
 
 
 def test_higher_order_takes_fewer_longer_steps() -> None:

@@ -15,9 +15,9 @@ One step (``_step``):
    k and the derivatives' at k - 1 interleaved);
 2. the step h comes from the Jorba-Zou rule (adaptive mode, ``h_fixed`` 0:
    order from tol, step from the radius of convergence), from the tolerance
-   at a given order (adaptive mode at a given order, ``h_fixed`` < 0:
-   :func:`_tol_step`) or is given (fixed mode, ``h_fixed`` > 0, as the
-   paper's segments);
+   at a given order, with a stability bound for fast decaying modes (adaptive
+   mode at a given order, ``h_fixed`` < 0: :func:`_tol_step`) or is given
+   (fixed mode, ``h_fixed`` > 0, as the paper's segments);
 3. the step is shortened to the first zero of any switching condition
    (x|x|, where) and of any terminal event, located on the polynomial;
 4. the new state is the spectrum summed at h (eq. 11), by Horner's rule;
@@ -131,6 +131,12 @@ def _refine_root(c, row, order, lo, hi, sgn_lo):
     vhi = abs(_poly(c, row, order, hi))
     return lo, (lo if vlo <= vhi else hi)
 
+
+#: the stability bound of the adaptive mode at a given order (_tol_step): per state,
+#: the last term at most STAB_THETA times the larger of the first two (or below
+#: STAB_FLOOR times the tolerance); 1e-2 to 1e-4 measured alike on the landing
+STAB_THETA = 0.001
+STAB_FLOOR = 1e-20
 
 N_SAMPLES = 8  # samples of an event polynomial per step, to bracket its zeros
 
@@ -256,7 +262,23 @@ def _tol_step(c, order, tol):
     Equivalently h = rho_k tol^(1/k) with the radius estimates rho_k of
     :func:`_jorba_zou`: at the order that the Jorba-Zou rule takes from tol
     (tol ~ e^(-2 (p - 1))), tol^(1/k) ~ e^-2 and both rules agree; at a higher
-    order the step is a larger fraction of the radius."""
+    order the step is a larger fraction of the radius.
+
+    Then a stability bound, per state: the last term at most STAB_THETA times the
+    larger of the first two, |c_p| h^p <= theta max(|c_1| h, |c_2| h^2) (or below
+    STAB_FLOOR eps, for a state whose first two terms vanish). The magnitude test
+    alone lets a fast decaying mode (a first-order lag, x -> c as exp(-t / tau),
+    whose series is entire) grow back: its deviation from c settles where the
+    step's polynomial neither damps nor amplifies it (the edge of the order-p
+    Taylor polynomial's stability interval on the negative real axis, h / tau
+    = 7.7 at p = 17), and that deviation, however small, holds the step there for
+    good. For such a mode the bound is (h / tau)^(p - 2) / p! <= 2 theta,
+    independent of its amplitude: h / tau about 0.9 of the stability interval at
+    p = 20 (the polynomial damps the deviation by 0.1 or more per step), so it
+    decays as the exact solution does, to exactly 0 in floating point, and the
+    mode no longer limits the step. A state with a singularity at distance rho
+    meets it for (h / rho)^(p - 2) <= theta, far above the magnitude test's
+    step. It only ever shortens the step."""
     xmax = 0.0
     for s in range(NX_CTRL):
         v = abs(c[STATE_ROWS[s], 0])
@@ -274,7 +296,36 @@ def _tol_step(c, order, tol):
             r = (eps / cm) ** (1.0 / k)
             if r < h:
                 h = r
-    return h * math.exp(-0.7 / (order - 1))
+    h *= math.exp(-0.7 / (order - 1))
+    if h == math.inf:
+        return h
+    # stability of decaying modes: per state, the last term at most STAB_THETA times the
+    # larger of the first two (see the module docstring)
+    hp = h ** order
+    for s in range(NX_CTRL):
+        r = STATE_ROWS[s]
+        cp = abs(c[r, order])
+        if cp == 0.0:
+            continue
+        a1 = abs(c[r, 1])
+        a2 = abs(c[r, 2])
+        ref = max(a1 * h, a2 * h * h)
+        if cp * hp <= STAB_THETA * ref or cp * hp <= STAB_FLOOR * eps:
+            continue
+        hs = 0.0
+        if a1 > 0.0:
+            hs = (STAB_THETA * a1 / cp) ** (1.0 / (order - 1))
+        if a2 > 0.0:
+            h2 = (STAB_THETA * a2 / cp) ** (1.0 / (order - 2))
+            if h2 > hs:
+                hs = h2
+        hf = (STAB_FLOOR * eps / cp) ** (1.0 / order)
+        if hf > hs:
+            hs = hf
+        if hs < h:
+            h = hs
+            hp = h ** order
+    return h
 
 
 @njit(cache=True)

@@ -8,7 +8,8 @@ spectral model (eq. 9 of the paper) in a compiled kernel, chooses the step
 * adaptively, order ``p = ceil(-ln(tol)/2 + 1)`` and step by the Jorba-Zou
   rule (no step is ever rejected),
 * adaptively at a given order: the step at which the series' last two terms
-  meet tol (the same step size control with the order not tied to tol), or
+  meet tol (the same step size control with the order not tied to tol), with
+  a stability bound for fast decaying modes, or
 * fixed, a given order and step (as the paper's segments of length T_i),
 
 shortens it to the first zero of a switching condition or a terminal event
@@ -199,10 +200,14 @@ class TaylorIntegrator:
         With ``tol`` (and no ``fixed_step``): the adaptive mode at this order,
         the step chosen so that the series' last two terms meet tol,
         ``h = min_k (tol max(1, |x|) / |c_k|)^(1/k)``, k = p - 1, p, times the
-        Jorba-Zou safety factor ``exp(-0.7 / (p - 1))``. When the cost of a
-        step grows about linearly with the order, an order above the
-        Jorba-Zou one (and so a step closer to the radius of convergence)
-        costs less for the same tolerance.
+        Jorba-Zou safety factor ``exp(-0.7 / (p - 1))``, then bounded per state
+        so that the last term is at most 1e-3 of the larger of the first two
+        (a fast decaying mode, such as an actuator lag, decays then instead of
+        holding the step at the edge of the polynomial's stability interval:
+        see ``_driver._tol_step``). When the cost of a step grows about
+        linearly with the order, an order above the Jorba-Zou one (and so a
+        step closer to the radius of convergence) costs less for the same
+        tolerance.
     order, fixed_step:
         Fixed-step mode: both given, the paper's segments (h = T_i) of that
         order. ``tol`` is then ignored.
