@@ -63,6 +63,16 @@ def test_oscillator_against_cos_sin(order: int, tol: float) -> None:
                                + 1e-14 * res.n_steps)
 
 
+@pytest.mark.parametrize("order", [3, 4, 6])
+def test_low_orders(order: int) -> None:
+    omega, x0, v0, t_end, tol = 2.0, 0.7, -0.4, 1.0, 1e-6
+    ta = dt.TaylorIntegrator(OSC, [x0, v0], params={"omega": omega}, tol=tol, order=order)
+    res = ta.propagate_until(t_end)
+    assert res.outcome is dt.Outcome.TIME_LIMIT
+    exact = x0 * math.cos(omega * t_end) + v0 / omega * math.sin(omega * t_end)
+    assert res.state[0] == pytest.approx(exact, abs=10 * tol * res.n_steps)
+
+
 @pytest.mark.parametrize("order", [20, 30])
 def test_kepler_returns_to_periapsis(order: int) -> None:
     ta = dt.TaylorIntegrator(KEPLER, KEPLER_X0, params={"mu": 1.0}, tol=1e-15, order=order)

@@ -278,7 +278,7 @@ def _tol_step(c, order, tol):
     decays as the exact solution does, to exactly 0 in floating point, and the
     mode no longer limits the step. A state with a singularity at distance rho
     meets it for (h / rho)^(p - 2) <= theta, far above the magnitude test's
-    step. It only ever shortens the step."""
+    step. It only ever shortens the step (orders 3 and up)."""
     xmax = 0.0
     for s in range(NX_CTRL):
         v = abs(c[STATE_ROWS[s], 0])
@@ -297,7 +297,7 @@ def _tol_step(c, order, tol):
             if r < h:
                 h = r
     h *= math.exp(-0.7 / (order - 1))
-    if h == math.inf:
+    if h == math.inf or order < 3:
         return h
     # stability of decaying modes: per state, the last term at most STAB_THETA times the
     # larger of the first two (see the module docstring)
