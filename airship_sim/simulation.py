@@ -299,7 +299,7 @@ class _DTBackend(_Backend):
         self.tol = tol
         self.order = order
         self._ig: dt.TaylorIntegrator | None = None
-        self._x_last: FloatArray | None = None
+        self._x_last: bytes | None = None
         self._u_last: FloatArray | None = None
         self._p_last: FloatArray | None = None
 
@@ -310,7 +310,9 @@ class _DTBackend(_Backend):
                                            tol=self.tol, order=self.order)
             self._u_last, self._p_last = u, p
         ig = self._ig
-        if self._x_last is None or ig.time != t0 or not np.array_equal(self._x_last, x):
+        # (the bytes of the last leg's end state: x is most often that very array, so
+        # this is the cheap test; a state changed in place or a new one is set)
+        if self._x_last is None or ig.time != t0 or x.tobytes() != self._x_last:
             ig.state = x  # (the integrator continues its own state otherwise)
             ig.time = t0
         if u is not self._u_last:
@@ -325,7 +327,7 @@ class _DTBackend(_Backend):
         stop: str | None = None
         if res.outcome is dt.Outcome.TERMINAL_EVENT:
             stop = "altitude" if res.terminal_event == "level" else "touchdown"
-        self._x_last = res.state
+        self._x_last = res.state.tobytes()
         return _Leg(res.state, res.time, stop, res.n_steps)
 
 

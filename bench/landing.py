@@ -85,7 +85,7 @@ __all__ = ["bench_landing", "bench_run"]
 _DT_TOLS = tuple(math.exp(-2.0 * (p - 1) + 1e-6) for p in range(8, 20))
 #: the orders of the adaptive mode at a given order, and its tolerances (loosest first,
 #: half decades)
-_DT_ORDERS = (12, 14, 16, 18, 20, 22, 24, 28, 32)
+_DT_ORDERS = (8, 10, 12, 14, 16, 18, 20, 22, 24, 28, 32)
 _DT_GIVEN_TOLS = tuple(10.0 ** (-0.5 * j) for j in range(12, 33))
 
 

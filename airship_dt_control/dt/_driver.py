@@ -149,7 +149,20 @@ def _bracket(c, row, order, h, sgn0, direction):
 
     The eight samples ``tau = h m / N_SAMPLES`` are evaluated by Horner's rule
     as eight independent chains (the same arithmetic as :func:`_poly` for each
-    of them, so the same values, without its serial latency)."""
+    of them, so the same values, without its serial latency).
+
+    First a cheaper test, one chain: when |c_0| exceeds sum_k>0 |c_k| h^k (by a
+    margin far above the rounding of either sum), the series keeps the sign of
+    c_0 on [0, h] and so does every sample's value as evaluated: when that is
+    sgn0, the samples cannot find a crossing (the same answer, for an eighth of
+    the work: most conditions are far from zero on most steps)."""
+    c0 = c[row, 0]
+    if c0 * sgn0 > 0.0:
+        bound = abs(c[row, order])
+        for k in range(order - 1, 0, -1):
+            bound = bound * h + abs(c[row, k])
+        if abs(c0) > 1.000001 * (bound * h):
+            return False, 0.0, 0.0
     t1 = h * 1 / N_SAMPLES
     t2 = h * 2 / N_SAMPLES
     t3 = h * 3 / N_SAMPLES
@@ -359,10 +372,11 @@ def _init_call(c, d, nd, params, dparams):
 
 @njit(cache=True)
 def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_sgn,
-          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt, sw_br):
+          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt, sw_br, xn):
     """One Taylor step from (t, x). Updates x, xd, sw, lock, ev_last in place;
     records non-terminal events. Returns (code, h, terminal_event_index, n_ev).
-    ``sw_br`` is work space (NSW, 2) for the switches' sample brackets."""
+    ``sw_br`` is work space (NSW, 2) for the switches' sample brackets, ``xn``
+    (NX,) for the new state."""
     # 1. spectra; a switch locked at the previous step's end keeps its branch
     for _attempt in range(2):
         _load_state(c, d, nd, x, xd, t)
@@ -471,15 +485,21 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
             if best >= h_new * (1.0 - 1e-12):
                 ev_last[e] = 1
     # 4. the state at the step's end, eq. (11)
+    # (Horner's rule for every state at once: the same arithmetic per state as _poly,
+    # the chains side by side; x is written only when every sum is finite)
     for s in range(NX):
         r = STATE_ROWS[s]
         for k in range(order + 1):
             tc[s, k] = c[r, k]
-        v = _poly(c, r, order, h_new)
-        if not math.isfinite(v):
+        xn[s] = c[r, order]
+    for k in range(order - 1, -1, -1):
+        for s in range(NX):
+            xn[s] = xn[s] * h_new + tc[s, k]
+    for s in range(NX):
+        if not math.isfinite(xn[s]):
             return 3, h_new, -1, n_ev
     for s in range(NX):
-        x[s] = _poly(c, STATE_ROWS[s], order, h_new)
+        x[s] = xn[s]
     if nd > 0:
         # the derivatives summed at h_new, a Horner chain per direction, a group
         # of them at once (the dense output of the derivatives reads d itself)
@@ -528,6 +548,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
     _init_call(c, d, nd, params, dparams)
     ev_sgn = np.zeros(max(NEV, 1))
     sw_br = np.empty((max(NSW, 1), 2))
+    xn = np.empty(NX)
     t = t0
     n_steps = 0
     n_ev = 0
@@ -554,7 +575,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
             break
         code, h, ev_hit, n_ev = _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw,
                                       lock, ev_last, ev_sgn, ev_buf_idx, ev_buf_t, n_ev,
-                                      tc, tcd, ev_dt, sw_br)
+                                      tc, tcd, ev_dt, sw_br, xn)
         if code == 3:
             outcome = 3
             break

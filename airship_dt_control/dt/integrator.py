@@ -151,6 +151,13 @@ def _aligned_zeros(shape: tuple[int, ...]) -> FloatArray:
 
 
 def _as_vector(values: Any, n: int, what: str, names: Sequence[str]) -> FloatArray:
+    if type(values) is np.ndarray and values.dtype == np.float64 and values.shape == (n,):
+        # the common case (a float vector of the right length), checked in one pass:
+        # the dot product is finite iff every entry is (or it overflows: the full
+        # check below then decides)
+        arr = values.copy()
+        if math.isfinite(arr.dot(arr)):
+            return arr
     if values is None:
         if n:
             raise ValueError(f"{what}: {n} values are needed ({list(names)})")
@@ -333,7 +340,12 @@ class TaylorIntegrator:
     def _pack_params(self) -> None:
         """Inputs then parameters, as the kernel takes them."""
         if hasattr(self, "_u") and hasattr(self, "_p"):
-            self._up = np.ascontiguousarray(np.concatenate([self._u, self._p]))
+            nu = self._u.shape[0]
+            if self._up.shape[0] == nu + self._p.shape[0]:
+                self._up[:nu] = self._u  # in place: the kernel reads it on each call
+                self._up[nu:] = self._p
+            else:
+                self._up = np.ascontiguousarray(np.concatenate([self._u, self._p]))
 
     @property
     def last_step_coefficients(self) -> FloatArray:
@@ -493,11 +505,15 @@ class TaylorIntegrator:
             gdout = np.zeros((g.size, n_int, max(ndp, 1)))
         ev_bi, ev_bt, info, finfo = self._ev_bi, self._ev_bt, self._info, self._finfo
         fn = k.module._propagate
-        with nullcontext() if fn.overloads else slp_vectorize():  # compiles on first use
-            fn(self._c, self._d, ndp, self._x, self._xd, self._t, float(t_end), self.tol,
-               self._h_fixed, self._order, max_steps, self._up, dparams, self._sw, self._lock,
-               self._ev_last, ev_bi, ev_bt, g, gout, gdout, info, finfo, self._tc, self._tcd,
-               self._ev_dt, single_step)
+        args = (self._c, self._d, ndp, self._x, self._xd, self._t, float(t_end), self.tol,
+                self._h_fixed, self._order, max_steps, self._up, dparams, self._sw,
+                self._lock, self._ev_last, ev_bi, ev_bt, g, gout, gdout, info, finfo,
+                self._tc, self._tcd, self._ev_dt, single_step)
+        if fn.overloads:
+            fn(*args)
+        else:
+            with slp_vectorize():  # compiles on first use
+                fn(*args)
         i_out, n_steps, i_term, n_ev, _ = info.tolist()
         self._t, h_min, h_max, self._t_last, self._h_last = finfo.tolist()
         outcome = _OUTCOMES[i_out]
