@@ -107,12 +107,21 @@ class _DTSetting:
         return f"DT p={self.order} tol {self.tol:.3g}"
 
 
-def _best(fn: Callable[[], Any], repeats: int) -> float:
+#: the timed runs of a method's chosen setting span at least this much wall time (so the
+#: short DT runs meet as many moments of the shared machine's load as the long RK4 runs)
+_MIN_TIME = 0.25
+
+
+def _best(fn: Callable[[], Any], repeats: int, min_time: float = 0.0) -> float:
+    """Best time of at least ``repeats`` runs spanning at least ``min_time`` s."""
     best = float("inf")
-    for _ in range(repeats):
+    n = 0
+    start = time.perf_counter()
+    while n < repeats or time.perf_counter() - start < min_time:
         t0 = time.perf_counter()
         fn()
         best = min(best, time.perf_counter() - t0)
+        n += 1
     return best
 
 
@@ -168,7 +177,7 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
         best = min(cands, key=lambda c: c[1])[0]
         fn = run("dt", **best.kwargs())
         x, n = fn()
-        return best, err(x, ref), _best(fn, repeats), n, cands
+        return best, err(x, ref), _best(fn, repeats, _MIN_TIME), n, cands
 
     def rk4_for(target: float, ref: np.ndarray) -> tuple[float, float, float, int]:
         span = 2.0  # steps of span / n seconds, n found by bisection
@@ -188,7 +197,7 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
                 lo = mid
         fn = run("rk4", rk4_step=span / hi)
         x, n = fn()
-        return span / hi, err(x, ref), _best(fn, repeats), n
+        return span / hi, err(x, ref), _best(fn, repeats, _MIN_TIME), n
 
     st8, e_dt8, t_dt8, n_dt8, cands8 = dt_for(1e-8, x_dop13)
     rows.append((f"{st8.label()} (1e-8 vs DOP853)", e_dt8, t_dt8, n_dt8))
@@ -201,7 +210,7 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
     x_rk_fine, _ = run("rk4", rk4_step=h12 / 4.0)()
     dop = run("dop853", rtol=1e-12, atol=1e-12)
     x_dop12, nfev = dop()
-    t_dop = _best(dop, max(1, repeats // 2))
+    t_dop = _best(dop, max(1, repeats // 2), _MIN_TIME)
     rows.append(("DOP853 rtol = atol = 1e-12", err(x_dop12, x_hi), t_dop, nfev))
     out = {
         "dt_vs_rk4_at_1e-8": t_rk8 / t_dt8,
