@@ -11,13 +11,19 @@ timed (best of several repeats). Each method is timed at the cheapest setting th
 reaches the accuracy level, measured on the final state as
 max_i |x_i - x_ref,i| / max(|x_ref,i|, 1):
 
-* DT: the loosest tolerance that reaches the level, over one tolerance per Taylor order
-  (tol = e^(-2 (p - 1)), p = 8 ... 19): with the Jorba-Zou rule the tolerance sets only
-  the order (the step follows from the series), so this scans every setting the DT has,
-  as the bisection scans the RK4 step (a grid of decades skipped some orders: 1e-13
-  gives order 16, 1e-14 order 18);
+* DT: every setting it has, in families: the Jorba-Zou rule (tol alone sets the order,
+  one tolerance per order, tol = e^(-2 (p - 1)), p = 8 ... 19) and the adaptive mode at
+  a given order (``order=p, tol=``: the step at which the series' last two terms meet
+  tol, with a stability bound for fast decaying modes; p = 8 ... 32, tol in half
+  decades). In each family the loosest tolerance that reaches the level is timed, and
+  the fastest of those is the DT's setting, timed again for the figure (so its time is
+  not the minimum over the candidates' noise), as the bisection scans the RK4 step;
 * RK4: the largest fixed step (bisection) that reaches the level;
 * DOP853: rtol = atol = 1e-12 (its error is reported beside it).
+
+Each method's chosen setting is timed as the best of at least ``repeats`` runs spanning
+at least 0.25 s (so the 1 ms DT runs meet the shared machine's load as the 50 ms RK4
+runs do).
 
 References. At the 1e-8 level: DOP853 at rtol = atol = 1e-13, independent of the DT
 engine. DOP853 (and RK4) step across the model's kinks (the where/sign_square
@@ -34,7 +40,7 @@ The runs
   1-cosine gusts are analytic inputs of the model (dt.cos windows, not per-tick
   chords), the ballast drop at 60 m and the touchdown are events. It is run with
   ``ticks="segments"`` (8 ticks), so each integrator takes its own steps: DT its
-  natural Jorba-Zou steps (seconds long), RK4 and DOP853 theirs.
+  natural steps (seconds long), RK4 and DOP853 theirs.
 * ``landing_ticked_*``: ``landing_descent_600s.yaml``, the same kind of run with
   light Dryden turbulence. A sampled random process has no analytic form: it forces
   ticks at its 1 s sample interval on every integrator alike, which caps the DT step
@@ -43,26 +49,38 @@ The runs
 
 Where the DT time goes (headline run, measured 2026-12-12)
 -----------------------------------------------------------
-* Steps: about 157 for every order from 12 up (158 at p = 12, 157 at p = 17), so the
-  step is set by the solution's own radius of convergence, not by the order: the
-  quadratic cross-flow drag (heave damping, w|w|) makes the heave equation Riccati-like,
-  with a pole some 30 s away in complex time, and the Jorba-Zou step is that radius /
-  e^2 (about 3.8 s). Lower orders only shorten the step (p = 11: 215 steps); the
-  steps cut short are the 7 tick ends, 2 terminal events and 5 switches (drag sign
-  changes at Gauss stations, the swivel entering its rate limit).
-* Cost per step: each time-varying node of the graph costs about as much per Taylor
-  order as in one float evaluation (the recurrences are overhead-bound: the products'
-  convolutions are a minor part even at order 20), so a DT step costs about p + 4
-  RK4 right-hand-side evaluations (jet p + 1 orders, switch and event tests, the
-  series sums, per-call work): printed below as "one DT step costs ... RK4 rhs
-  evaluations".
-* So the ratio is about (RK4 evaluations per DT step) / (DT step cost): at 1e-8 RK4
-  steps 0.25 s (58 evaluations per DT step) against about 16 for a DT step at order 12
-  (about 3.6x); at 1e-12 RK4 steps 0.024 s (611 evaluations per DT step) against about
-  24 at order 17 (about 25x). On this shared two-core machine the RK4 runs (up to 60
-  ms) suffer more from other load than the short DT runs, which inflates the ratios
-  under load (up to 35x at 1e-12 seen); the in-process cost per step is the stable
-  figure.
+* With the Jorba-Zou rule: about 157 steps for every order from 12 up, because the step
+  is held by a stability limit, not by a radius of convergence: the swivel servo is a
+  first-order lag (tau = 0.5 s), whose deviation from its command decays as
+  exp(-t / tau) (an entire function); once decayed, its last bits settle where the
+  step's Taylor polynomial neither damps nor amplifies them, at the edge of the order-p
+  polynomial's stability interval on the negative real axis, h = beta_p tau (beta_16 =
+  7.3, beta_17 = 7.7: 3.66 s and 3.85 s, the steps measured). beta_p grows only linearly
+  with p, as the cost of a step does, so no order gains.
+* The adaptive mode at a given order bounds, per state, the series' last term by 1e-3 of
+  the larger of its first two: for the lag that keeps the step at 0.66 beta_p tau at
+  p = 14 (0.75 at p = 18), where the polynomial damps its deviation 100-fold a step:
+  it decays, as in the exact solution, to exactly 0 (the command, in floating point),
+  and from there the step is set by the
+  solution's radius of convergence (the positions x_e, z_e: 30 to 60 s), h about
+  rho tol^(1/p) (0.2 rho at p = 14 .. 18). Steps: 109 at p = 14 (1e-8 level, against
+  158 for Jorba-Zou at p = 12), 126 at p = 18 (1e-12 level, against 157 at p = 17); of
+  them about 6 stability-bound steps after each swivel command change, and the steps
+  cut short by the 7 tick ends, the 2 terminal events and the switches (drag sign
+  changes at Gauss stations, the swivel's rate limit).
+* Cost per step: the jet (the recurrences of all orders) is about 80 % of a step, about
+  0.57 us per order (one RK4 right-hand side is about 0.57 us: each time-varying node
+  costs about as much per Taylor order as in one float evaluation; the convolutions
+  add about 1 cycle per term); the switch and event tests, the step size and the series
+  sums about 10 % (the switch and event brackets start with a one-chain bound test), the
+  per-call Python work (9 calls) about 10 %. A step costs 18 RK4 rhs evaluations at
+  p = 14 and 25 at p = 18 (printed below as "one DT step costs ...").
+* So the ratio is about (RK4 evaluations per DT step) / (DT step cost): at 1e-8 RK4 steps
+  0.25 s (84 evaluations per DT step) against 18 (about 4.7x: 1.2 ms against 5.6 ms); at
+  1e-12 RK4 steps 0.024 s (762 evaluations per DT step) against 25 (about 31x: 1.7 ms
+  against 52 ms). The cost is flat over the orders (p = 12 ... 19 at 1e-8 within 3 %):
+  fewer steps at a higher order are paid by the longer jet. Before the adaptive mode at
+  a given order (Jorba-Zou only): 3.6x and 25x.
 """
 
 from __future__ import annotations

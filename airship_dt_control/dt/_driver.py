@@ -286,9 +286,9 @@ def _tol_step(c, order, tol):
     Taylor polynomial's stability interval on the negative real axis, h / tau
     = 7.7 at p = 17), and that deviation, however small, holds the step there for
     good. For such a mode the bound is (h / tau)^(p - 2) / p! <= 2 theta,
-    independent of its amplitude: h / tau about 0.9 of the stability interval at
-    p = 20 (the polynomial damps the deviation by 0.1 or more per step), so it
-    decays as the exact solution does, to exactly 0 in floating point, and the
+    independent of its amplitude: h / tau 0.6 to 0.8 of the stability interval
+    for p = 12 ... 20 (the polynomial damps the deviation 30- to 140-fold a step),
+    so it decays as the exact solution does, to exactly 0 in floating point, and the
     mode no longer limits the step. A state with a singularity at distance rho
     meets it for (h / rho)^(p - 2) <= theta, far above the magnitude test's
     step. It only ever shortens the step (orders 3 and up)."""
