@@ -61,13 +61,13 @@ Where the DT time goes (headline run, measured 2026-12-12)
   the larger of its first two: for the lag that keeps the step at 0.66 beta_p tau at
   p = 14 (0.75 at p = 18), where the polynomial damps its deviation 100-fold a step:
   it decays, as in the exact solution, to exactly 0 (the command, in floating point),
-  and from there the step is set by the
-  solution's radius of convergence (the positions x_e, z_e: 30 to 60 s), h about
-  rho tol^(1/p) (0.2 rho at p = 14 .. 18). Steps: 109 at p = 14 (1e-8 level, against
-  158 for Jorba-Zou at p = 12), 126 at p = 18 (1e-12 level, against 157 at p = 17); of
-  them about 6 stability-bound steps after each swivel command change, and the steps
-  cut short by the 7 tick ends, the 2 terminal events and the switches (drag sign
-  changes at Gauss stations, the swivel's rate limit).
+  and from there the step is set by the solution's radius of convergence (the
+  positions x_e, z_e: 30 to 60 s), h about rho tol^(1/p) (0.2 rho at p = 14 .. 18).
+  Steps: 109 at p = 14 (1e-8 level, against 158 for Jorba-Zou at p = 12), 126 at
+  p = 18 (1e-12 level, against 157 at p = 17); of them about 6 stability-bound steps
+  after each swivel command change, and the steps cut short by the 7 tick ends, the 2
+  terminal events and the switches (drag sign changes at Gauss stations, the swivel's
+  rate limit).
 * Cost per step: the jet (the recurrences of all orders) is about 80 % of a step, about
   0.57 us per order (one RK4 right-hand side is about 0.57 us: each time-varying node
   costs about as much per Taylor order as in one float evaluation; the convolutions
