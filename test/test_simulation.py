@@ -183,6 +183,27 @@ def test_dt_matches_dop853_on_the_600s_piecewise_analytic_landing(segments: Scen
     assert res.n_steps < 250  # natural steps: seconds long, not capped by 1 s ticks
 
 
+@pytest.mark.parametrize("order", [18, 24])
+def test_dt_at_a_given_order_on_the_piecewise_analytic_landing(segments: Scenario,
+                                                              order: int) -> None:
+    """The simulator passes ``order`` to the DT (the adaptive mode at a given order): the
+    same landing as DOP853 at 1e-13, in fewer steps than the Jorba-Zou rule's at that
+    tol (order 18)."""
+    ref = simulate(segments, integrator="dop853", rtol=1e-13, atol=1e-13, record=False,
+                   ticks="segments")
+    jz = simulate(segments, tol=1e-14, record=False, ticks="segments")
+    res = simulate(segments, tol=1e-14, order=order, record=False, ticks="segments")
+    assert res.outcome == "touchdown"
+    assert [e.name for e in res.events] == ["ballast_drop", "touchdown"]
+    for a, b in zip(res.events, ref.events, strict=True):
+        assert a.time == pytest.approx(b.time, abs=1e-8)
+    assert _err(res.final_state, ref.final_state) < 1e-9
+    assert res.n_steps < jz.n_steps
+    sim = AirshipSimulator(segments, tol=1e-12, order=order)
+    sim.advance(1.0, Command(side_swivel=segments.initial.side_swivel))
+    assert sim._backend._ig is not None and sim._backend._ig.order == order  # type: ignore[attr-defined]
+
+
 def test_segment_ticks_equal_control_ticks_without_turbulence(segments: Scenario) -> None:
     """Long ticks lose nothing: the gusts are analytic inputs, the commands constant."""
     long = simulate(segments, ticks="segments", record=False)
