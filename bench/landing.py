@@ -76,11 +76,12 @@ Where the DT time goes (headline run, measured 2026-12-12)
   per-call Python work (9 calls) about 10 %. A step costs 18 RK4 rhs evaluations at
   p = 14 and 25 at p = 18 (printed below as "one DT step costs ...").
 * So the ratio is about (RK4 evaluations per DT step) / (DT step cost): at 1e-8 RK4 steps
-  0.25 s (84 evaluations per DT step) against 18 (about 4.7x: 1.2 ms against 5.6 ms); at
-  1e-12 RK4 steps 0.024 s (762 evaluations per DT step) against 25 (about 31x: 1.7 ms
-  against 52 ms). The cost is flat over the orders (p = 12 ... 19 at 1e-8 within 3 %):
-  fewer steps at a higher order are paid by the longer jet. Before the adaptive mode at
-  a given order (Jorba-Zou only): 3.6x and 25x.
+  0.25 s (84 evaluations per DT step) against 18 (4.6x to 4.8x over 6 runs: 1.2 ms
+  against 5.5 to 5.9 ms); at 1e-12 RK4 steps 0.024 s (762 evaluations per DT step)
+  against 25 (29.6x to 31.2x: 1.7 ms against 52 ms). The cost is flat over the orders
+  (p = 12 ... 19 at 1e-8 within 3 %): fewer steps at a higher order are paid by the
+  longer jet. Before the adaptive mode at a given order (the Jorba-Zou rule only, and
+  the step's overheads as they were): 3.7x and 24x to 25x (1.5 ms and 2.15 ms).
 """
 
 from __future__ import annotations
