@@ -13,8 +13,11 @@ One step (``_step``):
    paper, ``X(k+1) = F(k) / (k+1)`` at unit scale), with their forward-mode
    derivatives when asked for (``_jet_both``: the primal recurrence at order
    k and the derivatives' at k - 1 interleaved);
-2. the step h comes from the Jorba-Zou rule (adaptive mode) or is given
-   (fixed mode, as the paper's segments);
+2. the step h comes from the Jorba-Zou rule (adaptive mode, ``h_fixed`` 0:
+   order from tol, step from the radius of convergence), from the tolerance
+   at a given order, with a stability bound for fast decaying modes (adaptive
+   mode at a given order, ``h_fixed`` < 0: :func:`_tol_step`) or is given
+   (fixed mode, ``h_fixed`` > 0, as the paper's segments);
 3. the step is shortened to the first zero of any switching condition
    (x|x|, where) and of any terminal event, located on the polynomial;
 4. the new state is the spectrum summed at h (eq. 11), by Horner's rule;
@@ -129,6 +132,12 @@ def _refine_root(c, row, order, lo, hi, sgn_lo):
     return lo, (lo if vlo <= vhi else hi)
 
 
+#: the stability bound of the adaptive mode at a given order (_tol_step): per state,
+#: the last term at most STAB_THETA times the larger of the first two (or below
+#: STAB_FLOOR times the tolerance); 1e-2 to 1e-4 measured alike on the landing
+STAB_THETA = 0.001
+STAB_FLOOR = 1e-20
+
 N_SAMPLES = 8  # samples of an event polynomial per step, to bracket its zeros
 
 
@@ -140,7 +149,20 @@ def _bracket(c, row, order, h, sgn0, direction):
 
     The eight samples ``tau = h m / N_SAMPLES`` are evaluated by Horner's rule
     as eight independent chains (the same arithmetic as :func:`_poly` for each
-    of them, so the same values, without its serial latency)."""
+    of them, so the same values, without its serial latency).
+
+    First a cheaper test, one chain: when |c_0| exceeds sum_k>0 |c_k| h^k (by a
+    margin far above the rounding of either sum), the series keeps the sign of
+    c_0 on [0, h] and so does every sample's value as evaluated: when that is
+    sgn0, the samples cannot find a crossing (the same answer, for an eighth of
+    the work: most conditions are far from zero on most steps)."""
+    c0 = c[row, 0]
+    if c0 * sgn0 > 0.0:
+        bound = abs(c[row, order])
+        for k in range(order - 1, 0, -1):
+            bound = bound * h + abs(c[row, k])
+        if abs(c0) > 1.000001 * (bound * h):
+            return False, 0.0, 0.0
     t1 = h * 1 / N_SAMPLES
     t2 = h * 2 / N_SAMPLES
     t3 = h * 3 / N_SAMPLES
@@ -243,6 +265,83 @@ def _jorba_zou(c, order):
 
 
 @njit(cache=True)
+def _tol_step(c, order, tol):
+    """Step size for a given order and tolerance (the step size control of Jorba &
+    Zou 2005 with the order given instead of taken from tol): the step at which the
+    last two terms of the series are as large as the tolerance,
+    h = min over k in {p-1, p} of (tol max(1, |x|_inf) / |c_k|_inf)^(1/k),
+    times the same safety factor exp(-0.7 / (p - 1)) as :func:`_jorba_zou`.
+
+    Equivalently h = rho_k tol^(1/k) with the radius estimates rho_k of
+    :func:`_jorba_zou`: at the order that the Jorba-Zou rule takes from tol
+    (tol ~ e^(-2 (p - 1))), tol^(1/k) ~ e^-2 and both rules agree; at a higher
+    order the step is a larger fraction of the radius.
+
+    Then a stability bound, per state: the last term at most STAB_THETA times the
+    larger of the first two, |c_p| h^p <= theta max(|c_1| h, |c_2| h^2) (or below
+    STAB_FLOOR eps, for a state whose first two terms vanish). The magnitude test
+    alone lets a fast decaying mode (a first-order lag, x -> c as exp(-t / tau),
+    whose series is entire) grow back: its deviation from c settles where the
+    step's polynomial neither damps nor amplifies it (the edge of the order-p
+    Taylor polynomial's stability interval on the negative real axis, h / tau
+    = 7.7 at p = 17), and that deviation, however small, holds the step there for
+    good. For such a mode the bound is (h / tau)^(p - 2) / p! <= 2 theta,
+    independent of its amplitude: h / tau 0.6 to 0.8 of the stability interval
+    for p = 12 ... 20 (the polynomial damps the deviation 30- to 140-fold a step),
+    so it decays as the exact solution does, to exactly 0 in floating point, and the
+    mode no longer limits the step. A state with a singularity at distance rho
+    meets it for (h / rho)^(p - 2) <= theta, far above the magnitude test's
+    step. It only ever shortens the step (orders 3 and up)."""
+    xmax = 0.0
+    for s in range(NX_CTRL):
+        v = abs(c[STATE_ROWS[s], 0])
+        if v > xmax:
+            xmax = v
+    eps = tol * (xmax if xmax > 1.0 else 1.0)
+    h = math.inf
+    for k in (order - 1, order):
+        cm = 0.0
+        for s in range(NX_CTRL):
+            v = abs(c[STATE_ROWS[s], k])
+            if v > cm:
+                cm = v
+        if cm > 0.0:
+            r = (eps / cm) ** (1.0 / k)
+            if r < h:
+                h = r
+    h *= math.exp(-0.7 / (order - 1))
+    if h == math.inf or order < 3:
+        return h
+    # stability of decaying modes: per state, the last term at most STAB_THETA times the
+    # larger of the first two (see the module docstring)
+    hp = h ** order
+    for s in range(NX_CTRL):
+        r = STATE_ROWS[s]
+        cp = abs(c[r, order])
+        if cp == 0.0:
+            continue
+        a1 = abs(c[r, 1])
+        a2 = abs(c[r, 2])
+        ref = max(a1 * h, a2 * h * h)
+        if cp * hp <= STAB_THETA * ref or cp * hp <= STAB_FLOOR * eps:
+            continue
+        hs = 0.0
+        if a1 > 0.0:
+            hs = (STAB_THETA * a1 / cp) ** (1.0 / (order - 1))
+        if a2 > 0.0:
+            h2 = (STAB_THETA * a2 / cp) ** (1.0 / (order - 2))
+            if h2 > hs:
+                hs = h2
+        hf = (STAB_FLOOR * eps / cp) ** (1.0 / order)
+        if hf > hs:
+            hs = hf
+        if hs < h:
+            h = hs
+            hp = h ** order
+    return h
+
+
+@njit(cache=True)
 def _load_state(c, d, nd, x, xd, t):
     for s in range(NX):
         r = STATE_ROWS[s]
@@ -273,10 +372,11 @@ def _init_call(c, d, nd, params, dparams):
 
 @njit(cache=True)
 def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_sgn,
-          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt, sw_br):
+          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt, sw_br, xn):
     """One Taylor step from (t, x). Updates x, xd, sw, lock, ev_last in place;
     records non-terminal events. Returns (code, h, terminal_event_index, n_ev).
-    ``sw_br`` is work space (NSW, 2) for the switches' sample brackets."""
+    ``sw_br`` is work space (NSW, 2) for the switches' sample brackets, ``xn``
+    (NX,) for the new state."""
     # 1. spectra; a switch locked at the previous step's end keeps its branch
     for _attempt in range(2):
         _load_state(c, d, nd, x, xd, t)
@@ -286,7 +386,12 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
         else:
             _jet(c, order, sw, lock)
         # 2. step size
-        h = h_fixed if h_fixed > 0.0 else _jorba_zou(c, order)
+        if h_fixed > 0.0:
+            h = h_fixed
+        elif h_fixed < 0.0:
+            h = _tol_step(c, order, tol)
+        else:
+            h = _jorba_zou(c, order)
         if not (h > 0.0) or math.isnan(h):
             return 3, 0.0, -1, n_ev
         last = False
@@ -380,15 +485,21 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
             if best >= h_new * (1.0 - 1e-12):
                 ev_last[e] = 1
     # 4. the state at the step's end, eq. (11)
+    # (Horner's rule for every state at once: the same arithmetic per state as _poly,
+    # the chains side by side; x is written only when every sum is finite)
     for s in range(NX):
         r = STATE_ROWS[s]
         for k in range(order + 1):
             tc[s, k] = c[r, k]
-        v = _poly(c, r, order, h_new)
-        if not math.isfinite(v):
+        xn[s] = c[r, order]
+    for k in range(order - 1, -1, -1):
+        for s in range(NX):
+            xn[s] = xn[s] * h_new + tc[s, k]
+    for s in range(NX):
+        if not math.isfinite(xn[s]):
             return 3, h_new, -1, n_ev
     for s in range(NX):
-        x[s] = _poly(c, STATE_ROWS[s], order, h_new)
+        x[s] = xn[s]
     if nd > 0:
         # the derivatives summed at h_new, a Horner chain per direction, a group
         # of them at once (the dense output of the derivatives reads d itself)
@@ -437,6 +548,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
     _init_call(c, d, nd, params, dparams)
     ev_sgn = np.zeros(max(NEV, 1))
     sw_br = np.empty((max(NSW, 1), 2))
+    xn = np.empty(NX)
     t = t0
     n_steps = 0
     n_ev = 0
@@ -463,7 +575,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
             break
         code, h, ev_hit, n_ev = _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw,
                                       lock, ev_last, ev_sgn, ev_buf_idx, ev_buf_t, n_ev,
-                                      tc, tcd, ev_dt, sw_br)
+                                      tc, tcd, ev_dt, sw_br, xn)
         if code == 3:
             outcome = 3
             break
