@@ -75,6 +75,8 @@ class CampaignConfig:
     integrator: str
     output: Path
     progress: bool = True
+    #: how the turbulence meets the hull, replacing the scenario's (None: the scenario's)
+    gust_penetration: str | None = None
 
 
 @dataclass
@@ -108,14 +110,18 @@ class RunResult:
 # --- one run --------------------------------------------------------------------------------
 
 
-def campaign_scenario(base: Scenario, seed: int, turbulence: str) -> Scenario:
-    """``base`` with the wind seed and turbulence level of one campaign run."""
+def campaign_scenario(base: Scenario, seed: int, turbulence: str,
+                      gust_penetration: str | None = None) -> Scenario:
+    """``base`` with the wind seed and turbulence level of one campaign run (and the gust
+    penetration, point or hull, when given)."""
     wind = dataclasses.replace(base.wind, seed=int(seed), turbulence=turbulence)
+    if gust_penetration is not None:
+        wind = dataclasses.replace(wind, gust_penetration=gust_penetration)
     return dataclasses.replace(base, wind=wind)
 
 
 def run_one(kind: str, scenario_path: str, seed: int, turbulence: str,
-            integrator: str = "dt") -> RunResult:
+            integrator: str = "dt", gust_penetration: str | None = None) -> RunResult:
     """Simulate one landing of controller ``kind`` on the scenario file with the given
     wind seed and turbulence; exceptions become a failed :class:`RunResult`."""
     from airship_dt_control.synthesis.factory import make_controller
@@ -123,7 +129,8 @@ def run_one(kind: str, scenario_path: str, seed: int, turbulence: str,
 
     t0 = time.perf_counter()
     try:
-        sc = campaign_scenario(load_scenario(scenario_path), seed, turbulence)
+        sc = campaign_scenario(load_scenario(scenario_path), seed, turbulence,
+                               gust_penetration)
         ctl = make_controller(kind, sc)
         res = simulate(sc, ctl, integrator=integrator, record=False)
     except Exception as exc:  # a failed run is a result of the campaign, not its end
@@ -147,7 +154,7 @@ def run_one(kind: str, scenario_path: str, seed: int, turbulence: str,
         violations=tuple(td.violations))
 
 
-def _run_task(task: tuple[str, str, int, str, str]) -> RunResult:
+def _run_task(task: tuple[str, str, int, str, str, str | None]) -> RunResult:
     return run_one(*task)
 
 
@@ -156,8 +163,8 @@ def run_campaign(cfg: CampaignConfig) -> list[RunResult]:
     sorted by controller (in cfg order) and seed."""
     from tqdm import tqdm
 
-    tasks = [(k, str(cfg.scenario_path), s, cfg.turbulence, cfg.integrator)
-             for k in cfg.controllers for s in cfg.seeds]
+    tasks = [(k, str(cfg.scenario_path), s, cfg.turbulence, cfg.integrator,
+              cfg.gust_penetration) for k in cfg.controllers for s in cfg.seeds]
     results: list[RunResult] = []
     bar = tqdm(total=len(tasks), desc="landings", unit="run", disable=not cfg.progress,
                file=sys.stderr)
@@ -325,8 +332,10 @@ def write_outputs(cfg: CampaignConfig, results: Sequence[RunResult],
         w = csv.DictWriter(fh, fieldnames=[c for c, _ in STAT_COLUMNS])
         w.writeheader()
         w.writerows(rows)
-    title = (f"{scenario.name}, turbulence {cfg.turbulence}, seeds {cfg.seeds[0]}.."
-             f"{cfg.seeds[-1]} ({len(cfg.seeds)}), integrator {cfg.integrator}")
+    penetration = cfg.gust_penetration or scenario.wind.gust_penetration
+    title = (f"{scenario.name}, turbulence {cfg.turbulence} ({penetration} gusts), seeds "
+             f"{cfg.seeds[0]}..{cfg.seeds[-1]} ({len(cfg.seeds)}), integrator "
+             f"{cfg.integrator}")
     md = statistics_markdown(rows, title)
     md += (f"\nLimits: sink <= {tl.max_sink_rate:g} m/s, |along-track error| <= "
            f"{tl.max_along_track_error:g} m, |ground speed| <= {tl.max_ground_speed:g} m/s, "
@@ -336,7 +345,8 @@ def write_outputs(cfg: CampaignConfig, results: Sequence[RunResult],
     plot_dispersion(results, paths["dispersion"], tl.max_sink_rate,
                     tl.max_along_track_error, title)
     meta = {"scenario": str(cfg.scenario_path), "scenario_name": scenario.name,
-            "turbulence": cfg.turbulence, "seeds": list(cfg.seeds),
+            "turbulence": cfg.turbulence, "gust_penetration": penetration,
+            "seeds": list(cfg.seeds),
             "controllers": list(cfg.controllers), "integrator": cfg.integrator,
             "jobs": cfg.jobs}
     paths["campaign"].write_text(json.dumps(meta, indent=2) + "\n", encoding="utf-8")
@@ -356,6 +366,9 @@ def _parser() -> argparse.ArgumentParser:
                         f"(default {DEFAULT_SCENARIO})")
     p.add_argument("--turbulence", choices=TURBULENCE, default="light",
                    help="Dryden level replacing the scenario's (default light)")
+    p.add_argument("--gust-penetration", choices=("point", "hull"), default=None,
+                   help="how the turbulence meets the hull, replacing the scenario's: a "
+                        "point gust (MODEL.md) or the hull mean of a frozen field")
     p.add_argument("--seeds", type=int, default=50, help="number of seeds (default 50)")
     p.add_argument("--first-seed", type=int, default=0,
                    help="wind seed of the first run (default 0); run k uses first + k")
@@ -403,7 +416,8 @@ def parse_args(argv: Sequence[str] | None = None) -> CampaignConfig:
     return CampaignConfig(scenario_path=path, turbulence=a.turbulence,
                           seeds=tuple(range(a.first_seed, a.first_seed + a.seeds)),
                           controllers=controllers, jobs=a.jobs, integrator=a.integrator,
-                          output=out, progress=not a.no_progress)
+                          output=out, progress=not a.no_progress,
+                          gust_penetration=a.gust_penetration)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

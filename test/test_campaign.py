@@ -12,6 +12,7 @@ import pytest
 
 from airship_dt_control import campaign
 from airship_dt_control.campaign import RunResult, run_one, statistics
+from airship_sim.scenario import load_scenario
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -20,6 +21,7 @@ from airship_dt_control.campaign import RunResult, run_one, statistics
     (["--first-seed", "-3"], "--first-seed must be at least 0"),
     (["--controllers", "pid"], "invalid choice: 'pid'"),
     (["--turbulence", "extreme"], "invalid choice: 'extreme'"),
+    (["--gust-penetration", "wing"], "invalid choice: 'wing'"),
     (["--scenario", "no_such_scenario"], "no scenario file"),
     (["--seeds", "many"], "invalid int value"),
 ])
@@ -46,6 +48,18 @@ def test_broken_scenario_and_output_file(tmp_path: Path,
         campaign.main(["--output", str(target)])
     assert exc.value.code == 2 and "not a folder" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_gust_penetration_replaces_the_scenarios() -> None:
+    cfg = campaign.parse_args(["--gust-penetration", "point", "--seeds", "1"])
+    assert cfg.gust_penetration == "point"
+    base = load_scenario(cfg.scenario_path)
+    assert base.wind.gust_penetration == "hull"  # the turbulent landing's own
+    point = campaign.campaign_scenario(base, 4, "light", cfg.gust_penetration)
+    assert point.wind_config.turbulence.hull_stations == ()
+    kept = campaign.campaign_scenario(base, 4, "light")
+    assert len(kept.wind_config.turbulence.hull_stations) == 48
+    assert campaign.parse_args(["--seeds", "1"]).gust_penetration is None
 
 
 def test_statistics_of_hand_made_results() -> None:
