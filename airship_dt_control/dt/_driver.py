@@ -34,6 +34,7 @@ import math
 
 import numpy as np
 from numba import njit
+from numba.extending import intrinsic
 
 from airship_dt_control.dt._duals import *  # the generated _jet_d calls these
 from airship_dt_control.dt._duals import horner_d
@@ -74,6 +75,26 @@ def _jet_both(c, d, nd, order, sw, lock):  # pragma: no cover - replaced in kern
 @njit(cache=True)
 def _init_consts(c, d, nd):  # pragma: no cover - replaced in kernels
     raise RuntimeError("the driver template is not a kernel")
+
+
+# --- arrays without reference counting ---------------------------------------------------
+
+@intrinsic
+def _borrowed(typingctx, arr):
+    """A view of ``arr`` (the same data, shape and strides) without its memory
+    owner: numba's reference counting of the view is a test of a null pointer
+    instead of an atomic increment and decrement of the owner's count at every
+    call of a compiled function that takes it (a few thousand calls a
+    propagation, the recurrences' chunks). Only for an array that outlives
+    every use of the view: the arguments of :func:`_propagate`, which its
+    caller holds for the call."""
+    def codegen(context, builder, sig, args):
+        src = context.make_array(sig.args[0])(context, builder, value=args[0])
+        dst = context.make_array(sig.return_type)(context, builder)
+        context.populate_array(dst, data=src.data, shape=src.shape, strides=src.strides,
+                               itemsize=src.itemsize, meminfo=None, parent=None)
+        return dst._getvalue()
+    return arr(arr), codegen
 
 
 # --- polynomial helpers -----------------------------------------------------------------
@@ -545,6 +566,22 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
     info: [outcome, n_steps, terminal event index, n_events recorded, grid filled]
     finfo: [t, h_min, h_max, t of the last step's start, last h]
     """
+    # the caller's arrays, held by it for the call: borrowed views (no reference
+    # counting in the calls below)
+    c = _borrowed(c)
+    d = _borrowed(d)
+    x = _borrowed(x)
+    xd = _borrowed(xd)
+    params = _borrowed(params)
+    dparams = _borrowed(dparams)
+    sw = _borrowed(sw)
+    lock = _borrowed(lock)
+    ev_last = _borrowed(ev_last)
+    ev_buf_idx = _borrowed(ev_buf_idx)
+    ev_buf_t = _borrowed(ev_buf_t)
+    tc = _borrowed(tc)
+    tcd = _borrowed(tcd)
+    ev_dt = _borrowed(ev_dt)
     _init_call(c, d, nd, params, dparams)
     ev_sgn = np.zeros(max(NEV, 1))
     sw_br = np.empty((max(NSW, 1), 2))
