@@ -387,8 +387,9 @@ class TaylorIntegrator:
 
     def _padded_seeds(self, sens: Sensitivity
                       ) -> tuple[int, FloatArray, FloatArray, tuple[str, ...]]:
-        """The seeds (nd, xd, dparams, names) with dparams padded with zero
-        directions to a multiple of LANES; those of named states and parameters
+        """The seeds (nd, xd, dparams, names) with xd and dparams padded with zero
+        directions to a multiple of LANES (xd then has the shape of the kernel's
+        derivative state: one copy seeds it); those of named states and parameters
         are kept (the kernel only reads them), explicit seeds are checked anew."""
         key: tuple[Any, ...] | None = None
         if sens.state_seed is None and sens.param_seed is None:
@@ -401,6 +402,7 @@ class TaylorIntegrator:
         ndp = -(-nd // _LANES) * _LANES
         if ndp > nd:
             dparams = np.concatenate([dparams, np.zeros((dparams.shape[0], ndp - nd))], 1)
+            xd0 = np.concatenate([xd0, np.zeros((xd0.shape[0], ndp - nd))], 1)
         out = (nd, xd0, dparams, names)
         if key is not None:
             self._seed_cache[key] = out
@@ -488,8 +490,7 @@ class TaylorIntegrator:
             nd, xd0, dparams, names = self._padded_seeds(sensitivities)
             ndp = dparams.shape[1]
             self._alloc_dual(ndp)
-            self._xd[:, :nd] = xd0
-            self._xd[:, nd:] = 0.0
+            self._xd[...] = xd0  # (the padded directions' seeds are zero)
         else:
             nd = ndp = 0
             self._alloc_dual(0)
