@@ -72,7 +72,8 @@ pitch_stabiliser_frequency: {value: 0, unit: rad/s,
                                     at touchdown in light turbulence on 4 seeds but its cold
                                     start fails on the short landing (touchdown at 10 s)"}
 pitch_stabiliser_damping: {value: 0.9, unit: "1"}
-gust_memory: {value: 20, unit: s,
+gust_memory: {value: 0, unit: s,
               note: "the plan's wind: the measured wind decaying to the mean over this
                      integral time (Dryden L_u / V is 17-34 s on the default landing);
-                     0: the mean wind alone"}
+                     0: the mean wind alone. 20 s made no measurable difference in light
+                     turbulence and costs 40 % more per cycle (the gust slot's nodes)"}

@@ -38,13 +38,14 @@ swivel's level had no curvature and one step under turbulence moved the program
 from 64 to 237 deg. ``real_time_iteration=False`` iterates every cycle to
 convergence instead.
 
-The plan's wind: the air moves with the mean wind plus the gust measured now (the
-ship's air data, ``ControlInfo.wind_u/_w``), which returns to the mean along a half
-cosine over twice ``gust_memory`` (the expectation of a gust of that integral time),
-so the plan starts from the true air-relative velocity without carrying the gust to
-the touchdown. An optional pitch stabiliser (``pitch_stabiliser_frequency``) adds
-k_theta theta + k_q q to the rear engine's program, in the plan's model and in the
-commands alike.
+Options (off by default: in light turbulence neither gave a clear gain, see
+``msg_configs/synthesis.yaml``). With ``gust_memory`` > 0 the plan's air moves with the
+mean wind plus the gust measured now (the ship's air data, ``ControlInfo.wind_u/_w``),
+which returns to the mean along a half cosine over twice ``gust_memory`` (the
+expectation of a gust of that integral time), so the plan starts from the true
+air-relative velocity without carrying the gust to the touchdown. A pitch stabiliser
+(``pitch_stabiliser_frequency`` > 0) adds k_theta theta + k_q q to the rear engine's
+program, in the plan's model and in the commands alike.
 
 Terminal phase: ``terminal_floor`` seconds before T the touchdown time is
 frozen and the horizon shrinks with it (a horizon that kept receding would keep
@@ -191,7 +192,7 @@ class SynthesisConfig:
     #: mean wind over this integral time [s] (a half cosine of twice its length, the
     #: expectation of a gust of that correlation time; Dryden's L_u / V is 17-34 s on
     #: the default landing); 0: the mean wind alone
-    gust_memory: float = quantity("s", ge=0.0, le=600.0, default=20.0)
+    gust_memory: float = quantity("s", ge=0.0, le=600.0, default=0.0)
 
 
 def pitch_stabiliser_gains(vehicle: VehicleConfig, props: MassProperties, frequency: float,
@@ -267,7 +268,8 @@ class DTLandingController:
                                       scenario.landing.target_distance,
                                       tol=self.config.planning_tol,
                                       hard_ground_speed=self.config.hard_ground_speed,
-                                      level_pitch=self.config.level_pitch)
+                                      level_pitch=self.config.level_pitch,
+                                      gust_slot=self.config.gust_memory > 0.0)
         self.t_land = float(scenario.landing.landing_time)
         base = MassProperties.from_config(self.vehicle).with_heaviness(
             scenario.initial.static_heaviness)
@@ -355,12 +357,13 @@ class DTLandingController:
         :meth:`measure_wind`), the pitch stabiliser's gains."""
         gu, gw, t_gust = self._gust
         span = 2.0 * self.config.gust_memory
-        return {"mu_rear_cmd": self._rear_down,
-                "ug0": self.wind[0] + gu, "wg0": self.wind[1] + gw,
-                "gust_t0": t_gust, "gust_duration": span,
-                "gust_omega": math.pi / span if span > 0.0 else 0.0,
-                "gust_u": -gu, "gust_w": -gw,
-                "k_pitch": self._k_pitch[0], "k_pitch_rate": self._k_pitch[1]}
+        out = {"mu_rear_cmd": self._rear_down,
+               "ug0": self.wind[0] + gu, "wg0": self.wind[1] + gw,
+               "k_pitch": self._k_pitch[0], "k_pitch_rate": self._k_pitch[1]}
+        if span > 0.0:  # the model's gust slot (not compiled in without a memory)
+            out.update({"gust_t0": t_gust, "gust_duration": span, "gust_omega": math.pi / span,
+                        "gust_u": -gu, "gust_w": -gw})
+        return out
 
     def measure_wind(self, t: float, info: Any = None) -> None:
         """Take the wind measured at t (``info.wind_u``, ``info.wind_w`` [m/s], earth

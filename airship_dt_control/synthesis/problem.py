@@ -212,7 +212,7 @@ _WEIGHT_INPUTS = tuple(SynthesisWeights().running_inputs())
 _GUST_INPUTS = ("gust_t0", "gust_duration", "gust_omega", "gust_u", "gust_w")
 
 
-def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
+def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout, gust_slot: bool = True
                     ) -> tuple[dt.Model, tuple[str, ...]]:
     """The airship model driven by the program controls, with the running cost.
 
@@ -221,13 +221,15 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
     Parameters: the airship's. Built once per (vehicle structure, layout).
     """
     base = dyn.build_airship_model(vehicle, touchdown_event=False)
-    key = (base.param_names, layout.degrees)  # t_ref is an input (1 / t_ref)
+    key = (base.param_names, layout.degrees, gust_slot)  # t_ref is an input (1 / t_ref)
     if key in _MODEL_CACHE:
         return _MODEL_CACHE[key]
     slices = layout.slices()
     names = layout.names
     inputs = ("t_land", "inv_t_ref", *names, "mu_rear_cmd", "ug0", "wg0", "level_altitude",
-              "k_pitch", "k_pitch_rate", *_GUST_INPUTS, *_WEIGHT_INPUTS)
+              "k_pitch", "k_pitch_rate", *(_GUST_INPUTS if gust_slot else ()),
+              *_WEIGHT_INPUTS)
+    gusts = _GUST_INPUTS if gust_slot else ()
     base_inputs = base.input_names
 
     def program(u: dt.Vars, c: str, sigma: Any) -> Any:
@@ -260,7 +262,7 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout
                 "lever_rear_cmd": (program(u, "rear_lever", sigma) + u.k_pitch * x.theta
                                    + u.k_pitch_rate * x.q),
                 "ug0": u.ug0, "ug1": 0.0, "wg0": u.wg0, "wg1": 0.0, "t_ref": 0.0,
-                **{g: u[g] for g in _GUST_INPUTS},
+                **{g: u[g] for g in gusts},
                 "sigma": sigma}
 
     def rhs(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
@@ -317,7 +319,8 @@ class LandingProblem:
 
     def __init__(self, vehicle: VehicleConfig, layout: ProgramLayout,
                  weights: SynthesisWeights, x_target: float, tol: float = 1e-9,
-                 hard_ground_speed: bool = True, level_pitch: bool = True) -> None:
+                 hard_ground_speed: bool = True, level_pitch: bool = True,
+                 gust_slot: bool = True) -> None:
         self.vehicle = vehicle
         #: ground speed zero at touchdown as a terminal condition (else a soft term of G)
         self.hard_ground_speed = hard_ground_speed
@@ -331,7 +334,7 @@ class LandingProblem:
         #: a planning propagation that needs more steps than this has met a
         #: program the ship cannot fly sensibly (e.g. reversed flow): it fails fast
         self.max_steps = 5000
-        self.model, self.coeff_names = synthesis_model(vehicle, layout)
+        self.model, self.coeff_names = synthesis_model(vehicle, layout, gust_slot)
         self._ta: dt.TaylorIntegrator | None = None
         self._i_coeff = [self.model.input_names.index(n) for n in self.coeff_names]
         n_gear = len(vehicle.landing_gear.points)

@@ -2,14 +2,14 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 4103379623
+    nanoseconds: 4977509122
   starting_time:
-    nanoseconds_since_epoch: 1797073353010982883
-  message_count: 2392
+    nanoseconds_since_epoch: 1797076473771101559
+  message_count: 2397
   topics_with_message_count:
   - topic_metadata:
-      name: /clock
-      type: rosgraph_msgs/msg/Clock
+      name: /airship/actuator_cmd
+      type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
       - history: unknown
@@ -27,8 +27,52 @@ rosbag2_bagfile_information:
           sec: 9223372036
           nsec: 854775807
         avoid_ros_namespace_conventions: false
-      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
-    message_count: 296
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 297
+  - topic_metadata:
+      name: /controller/diagnostics
+      type: diagnostic_msgs/msg/DiagnosticArray
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 9223372036
+          nsec: 854775807
+        lifespan:
+          sec: 9223372036
+          nsec: 854775807
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 9223372036
+          nsec: 854775807
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
+    message_count: 294
+  - topic_metadata:
+      name: /controller/path
+      type: nav_msgs/msg/Path
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: transient_local
+        deadline:
+          sec: 9223372036
+          nsec: 854775807
+        lifespan:
+          sec: 9223372036
+          nsec: 854775807
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 9223372036
+          nsec: 854775807
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_1957a5bb3cee5da65c4e52e52b65a93df227efce4c20f8458b36e73066ca334b
+    message_count: 30
   - topic_metadata:
       name: /airship/actuators
       type: sensor_msgs/msg/JointState
@@ -50,7 +94,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
-    message_count: 296
+    message_count: 297
   - topic_metadata:
       name: /airship/events
       type: std_msgs/msg/String
@@ -116,7 +160,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
-    message_count: 296
+    message_count: 297
   - topic_metadata:
       name: /airship/sim_diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
@@ -160,10 +204,10 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-    message_count: 296
+    message_count: 297
   - topic_metadata:
-      name: /airship/actuator_cmd
-      type: sensor_msgs/msg/JointState
+      name: /clock
+      type: rosgraph_msgs/msg/Clock
       serialization_format: cdr
       offered_qos_profiles:
       - history: unknown
@@ -181,52 +225,8 @@ rosbag2_bagfile_information:
           sec: 9223372036
           nsec: 854775807
         avoid_ros_namespace_conventions: false
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
-    message_count: 296
-  - topic_metadata:
-      name: /controller/diagnostics
-      type: diagnostic_msgs/msg/DiagnosticArray
-      serialization_format: cdr
-      offered_qos_profiles:
-      - history: unknown
-        depth: 0
-        reliability: reliable
-        durability: volatile
-        deadline:
-          sec: 9223372036
-          nsec: 854775807
-        lifespan:
-          sec: 9223372036
-          nsec: 854775807
-        liveliness: automatic
-        liveliness_lease_duration:
-          sec: 9223372036
-          nsec: 854775807
-        avoid_ros_namespace_conventions: false
-      type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 294
-  - topic_metadata:
-      name: /controller/path
-      type: nav_msgs/msg/Path
-      serialization_format: cdr
-      offered_qos_profiles:
-      - history: unknown
-        depth: 0
-        reliability: reliable
-        durability: transient_local
-        deadline:
-          sec: 9223372036
-          nsec: 854775807
-        lifespan:
-          sec: 9223372036
-          nsec: 854775807
-        liveliness: automatic
-        liveliness_lease_duration:
-          sec: 9223372036
-          nsec: 854775807
-        avoid_ros_namespace_conventions: false
-      type_description_hash: RIHS01_1957a5bb3cee5da65c4e52e52b65a93df227efce4c20f8458b36e73066ca334b
-    message_count: 30
+      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
+    message_count: 297
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -234,13 +234,13 @@ rosbag2_bagfile_information:
   files:
   - path: short_dt_0.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797073353010982883
+      nanoseconds_since_epoch: 1797076473771101559
     duration:
-      nanoseconds: 4103379623
-    message_count: 2392
+      nanoseconds: 4977509122
+    message_count: 2397
   custom_data:
-    messages_received: '2392'
-    messages_written: '2392'
+    messages_received: '2397'
+    messages_written: '2397'
     messages_dropped: '0'
     messages_lost: '0'
     queue_overflows: '0'
