@@ -262,22 +262,25 @@ def _sign(v):
 # --- one step ------------------------------------------------------------------------------
 
 @njit(cache=True)
+def _state_max(c, k):
+    """max over the step-controlled states of |c_k|, their k-th Taylor coefficients."""
+    m = 0.0
+    for s in range(NX_CTRL):
+        v = abs(c[STATE_ROWS[s], k])
+        if v > m:
+            m = v
+    return m
+
+
+@njit(cache=True)
 def _jorba_zou(c, order):
     """Step size of the Jorba-Zou rule: rho_m / e^2 * exp(-0.7 / (p - 1)),
     rho_m = min over k in {p-1, p} of (max(1, |x|_inf) / |c_k|_inf)^(1/k)."""
-    xmax = 0.0
-    for s in range(NX_CTRL):
-        v = abs(c[STATE_ROWS[s], 0])
-        if v > xmax:
-            xmax = v
+    xmax = _state_max(c, 0)
     scale = xmax if xmax > 1.0 else 1.0
     rho = math.inf
     for k in (order - 1, order):
-        cm = 0.0
-        for s in range(NX_CTRL):
-            v = abs(c[STATE_ROWS[s], k])
-            if v > cm:
-                cm = v
+        cm = _state_max(c, k)
         if cm > 0.0:
             r = (scale / cm) ** (1.0 / k)
             if r < rho:
@@ -313,19 +316,11 @@ def _tol_step(c, order, tol):
     mode no longer limits the step. A state with a singularity at distance rho
     meets it for (h / rho)^(p - 2) <= theta, far above the magnitude test's
     step. It only ever shortens the step (orders 3 and up)."""
-    xmax = 0.0
-    for s in range(NX_CTRL):
-        v = abs(c[STATE_ROWS[s], 0])
-        if v > xmax:
-            xmax = v
+    xmax = _state_max(c, 0)
     eps = tol * (xmax if xmax > 1.0 else 1.0)
     h = math.inf
     for k in (order - 1, order):
-        cm = 0.0
-        for s in range(NX_CTRL):
-            v = abs(c[STATE_ROWS[s], k])
-            if v > cm:
-                cm = v
+        cm = _state_max(c, k)
         if cm > 0.0:
             r = (eps / cm) ** (1.0 / k)
             if r < h:
