@@ -431,33 +431,37 @@ class DTLandingController:
                 a[sl[c].start] = state[names.index(state_name)]
         return a
 
+    def _gram(self, c: str, s0: float, deriv: bool) -> list[tuple[int, int, float]]:
+        """Entries (i, j, value) of the Gram matrix of channel c's monomials sigma^k over
+        the horizon, in sigma from 0 to s0 (value integrated in sigma): of the
+        programs themselves, or (``deriv``) of their time derivatives."""
+        lay = self.config.layout
+        idx = range(lay.slices()[c].start, lay.slices()[c].stop)
+        out = []
+        for i_, i in enumerate(idx):
+            for j_, j in enumerate(idx):
+                if deriv:
+                    if i_ == 0 or j_ == 0:
+                        continue
+                    pw = i_ + j_ - 2
+                    out.append((i, j, i_ * j_ * s0 ** (pw + 1) / (pw + 1) / lay.t_ref ** 2))
+                else:
+                    pw = i_ + j_
+                    out.append((i, j, s0 ** (pw + 1) / (pw + 1)))
+        return out
+
     def _control_hessian(self, t: float, t_eff: float) -> FloatArray:
         """Exact Hessian of the control terms of Phi, integrated over [t, T_eff]."""
         lay, w = self.config.layout, self.config.weights
-        sl = lay.slices()
         s0 = (t_eff - t) / lay.t_ref
         h = np.zeros((lay.size, lay.size))
         el_max = self._limits["elevator"][1]
         rate_max = self.scenario.actuator_limits.swivel_rate
-
-        def block(c: str, weight: float, deriv: bool) -> None:
-            idx = range(sl[c].start, sl[c].stop)
-            for i_, i in enumerate(idx):
-                for j_, j in enumerate(idx):
-                    if deriv:
-                        if i_ == 0 or j_ == 0:
-                            continue
-                        pw = i_ + j_ - 2
-                        val = i_ * j_ * s0 ** (pw + 1) / (pw + 1) / lay.t_ref ** 2
-                    else:
-                        pw = i_ + j_
-                        val = s0 ** (pw + 1) / (pw + 1)
-                    h[i, j] += 2.0 * weight * lay.t_ref * val
-
-        block("lever", w.lever, False)
-        block("rear_lever", w.lever, False)
-        block("elevator", w.elevator / el_max ** 2, False)
-        block("mu", w.swivel_rate / rate_max ** 2, True)
+        for c, weight, deriv in (("lever", w.lever, False), ("rear_lever", w.lever, False),
+                                 ("elevator", w.elevator / el_max ** 2, False),
+                                 ("mu", w.swivel_rate / rate_max ** 2, True)):
+            for i, j, val in self._gram(c, s0, deriv):
+                h[i, j] += 2.0 * weight * lay.t_ref * val
         return h
 
     def _change_metric(self, t: float, t_eff: float) -> FloatArray:
@@ -468,15 +472,11 @@ class DTLandingController:
         weighs only its rate), so that a real-time iteration's least change is
         bounded in every direction."""
         lay = self.config.layout
-        sl = lay.slices()
         s0 = (t_eff - t) / lay.t_ref
         h = np.zeros((lay.size, lay.size))
         for c, (lo, hi) in self._limits.items():
-            idx = range(sl[c].start, sl[c].stop)
-            for i_, i in enumerate(idx):
-                for j_, j in enumerate(idx):
-                    pw = i_ + j_
-                    h[i, j] += lay.t_ref * s0 ** (pw + 1) / (pw + 1) / (hi - lo) ** 2
+            for i, j, val in self._gram(c, s0, False):
+                h[i, j] += lay.t_ref * val / (hi - lo) ** 2
         return self.config.rti_change_weight * h
 
     def _solve(self, t: float, state: FloatArray, a0: FloatArray, max_iter: int,
