@@ -273,18 +273,25 @@ def _state_max(c, k):
 
 
 @njit(cache=True)
+def _last_terms_root(c, order, size):
+    """min over k in {p-1, p} of (size / |c_k|_inf)^(1/k): the step at which the
+    last two terms of the series reach ``size`` (inf if both vanish)."""
+    h = math.inf
+    for k in (order - 1, order):
+        cm = _state_max(c, k)
+        if cm > 0.0:
+            r = (size / cm) ** (1.0 / k)
+            if r < h:
+                h = r
+    return h
+
+
+@njit(cache=True)
 def _jorba_zou(c, order):
     """Step size of the Jorba-Zou rule: rho_m / e^2 * exp(-0.7 / (p - 1)),
     rho_m = min over k in {p-1, p} of (max(1, |x|_inf) / |c_k|_inf)^(1/k)."""
     xmax = _state_max(c, 0)
-    scale = xmax if xmax > 1.0 else 1.0
-    rho = math.inf
-    for k in (order - 1, order):
-        cm = _state_max(c, k)
-        if cm > 0.0:
-            r = (scale / cm) ** (1.0 / k)
-            if r < rho:
-                rho = r
+    rho = _last_terms_root(c, order, xmax if xmax > 1.0 else 1.0)
     return rho / (math.e * math.e) * math.exp(-0.7 / (order - 1))
 
 
@@ -318,13 +325,7 @@ def _tol_step(c, order, tol):
     step. It only ever shortens the step (orders 3 and up)."""
     xmax = _state_max(c, 0)
     eps = tol * (xmax if xmax > 1.0 else 1.0)
-    h = math.inf
-    for k in (order - 1, order):
-        cm = _state_max(c, k)
-        if cm > 0.0:
-            r = (eps / cm) ** (1.0 / k)
-            if r < h:
-                h = r
+    h = _last_terms_root(c, order, eps)
     h *= math.exp(-0.7 / (order - 1))
     if h == math.inf or order < 3:
         return h
