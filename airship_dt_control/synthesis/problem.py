@@ -226,10 +226,9 @@ def synthesis_model(vehicle: VehicleConfig, layout: ProgramLayout, gust_slot: bo
         return _MODEL_CACHE[key]
     slices = layout.slices()
     names = layout.names
-    inputs = ("t_land", "inv_t_ref", *names, "mu_rear_cmd", "ug0", "wg0", "level_altitude",
-              "k_pitch", "k_pitch_rate", *(_GUST_INPUTS if gust_slot else ()),
-              *_WEIGHT_INPUTS)
     gusts = _GUST_INPUTS if gust_slot else ()
+    inputs = ("t_land", "inv_t_ref", *names, "mu_rear_cmd", "ug0", "wg0", "level_altitude",
+              "k_pitch", "k_pitch_rate", *gusts, *_WEIGHT_INPUTS)
     base_inputs = base.input_names
 
     def program(u: dt.Vars, c: str, sigma: Any) -> Any:
