@@ -42,8 +42,13 @@ optimality_tol: {value: 1.0e-3, unit: "1", note: "||dL/dA||_inf at convergence [
 terminal_floor: {value: 12, unit: s, note: "horizon at which the touchdown time is frozen"}
 terminal_hold: {value: 3, unit: s, note: "last part of the horizon flown without re-solving"}
 overrun_grace: {value: 10, unit: s,
-                note: "after T without touchdown, the program's final commands held this long
-                       before a new terminal phase is planned"}
+                note: "with final_descent_rate 0: after T without touchdown, the program's
+                       final commands held this long before a new terminal phase is planned"}
+final_descent_rate: {value: 0.25, unit: m/s,
+                     note: "after T without touchdown: a vertical descent at this sink rate
+                            over the set distance (the program's final commands, held, flew 9
+                            of 50 light-turbulence landings up and away); 0: off"}
+final_descent_time_constant: {value: 2, unit: s, note: "of its sink-rate loop"}
 regularisation: {value: 1.0e-8, unit: "1", note: "added to the KKT Hessian's diagonal"}
 max_step: {value: 0.5, unit: "1", note: "largest change of a command in one step [rad or 1]"}
 line_search_trials: 6

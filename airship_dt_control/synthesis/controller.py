@@ -52,7 +52,11 @@ frozen and the horizon shrinks with it (a horizon that kept receding would keep
 deferring the descent: the ship would hover just above the ground); in the last
 ``terminal_hold`` seconds the problem degenerates, so the program is flown as
 it stands, without re-solving. The terminal condition asks for a small sink
-rate v_touchdown at zero gear height, so the program ends on the ground.
+rate v_touchdown at zero gear height, so the program ends on the ground. A ship
+that a disturbance has left short of the ground at T_eff is brought down by the
+final descent (``final_descent_rate`` > 0): a slow vertical descent over the set
+distance with a thrust vector set afresh each cycle (the program's values at T are
+no trim to hold, see :meth:`DTLandingController.final_descent`).
 A failed solve keeps the last good program (its value now, within limits)
 and is flagged in the cycle report.
 """
@@ -81,7 +85,10 @@ __all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthe
            "pitch_stabiliser_gains"]
 
 FloatArray = NDArray[np.float64]
-_Q, _THETA = (dyn.STATE_NAMES.index(n) for n in ("q", "theta"))
+_Q, _THETA, _U, _W, _X_E = (dyn.STATE_NAMES.index(n)
+                             for n in ("q", "theta", "u", "w", "x_e"))
+#: integral time of the final descent's pitch trim [s]
+_PITCH_INTEGRAL_TIME = 10.0
 
 
 def _damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> FloatArray:
@@ -144,6 +151,12 @@ class SynthesisConfig:
     terminal_hold: float = quantity("s", ge=0.0, le=60.0, default=3.0)
     #: after T_eff, the program's final commands held this long before a new plan [s]
     overrun_grace: float = quantity("s", ge=0.0, le=600.0, default=10.0)
+    #: after T_eff without touchdown, a slow vertical descent at this sink rate [m/s]
+    #: over the set distance (:meth:`DTLandingController.final_descent`); 0: the
+    #: program's commands at T held for overrun_grace, then a new terminal phase
+    final_descent_rate: float = quantity("m/s", ge=0.0, le=2.0, default=0.25)
+    #: time constant of the final descent's sink-rate loop [s]
+    final_descent_time_constant: float = quantity("s", gt=0.0, le=600.0, default=2.0)
     regularisation: float = quantity("1", ge=0.0, le=1.0, default=1e-8)
     #: largest change of a command in one step [rad or 1]
     max_step: float = quantity("1", gt=0.0, le=10.0, default=0.5)
@@ -278,6 +291,7 @@ class DTLandingController:
         self._drop_time: float | None = None
         self._drop_altitude: float | None = None
         self._params_after: FloatArray | None = None
+        final = base  # the mass properties of the touchdown (after a drop)
         bd = scenario.ballast_drop
         if bd is not None:
             tank = getattr(self.vehicle.ballast, bd.tank, None)
@@ -290,6 +304,17 @@ class DTLandingController:
                 else:
                     self._drop_altitude = bd.altitude
                     self._params_after = self._plan_parameters(after, bd.altitude)
+                final = after
+        #: the final descent's inertias m + A11, m + A33 [kg], static heaviness [kg],
+        #: pitch gains and the side pair's full-lever static thrust [N]
+        added = added_masses(self.vehicle.hull)
+        self._descent_inertia = (final.mass + added.a11, final.mass + added.a33)
+        self._descent_heaviness = final.static_heaviness
+        #: the final descent's last time [s] and integrals of its sink error [m] and
+        #: pitch [rad s]
+        self._descent_integral: tuple[float | None, float, float] = (None, 0.0, 0.0)
+        self._descent_pitch_gains = pitch_stabiliser_gains(self.vehicle, final, 0.35, 0.9)
+        self._pair_thrust = 2.0 * float(self.vehicle.propulsion.max_thrust_per_engine.y[0])
         self._dropped = False
         self._ignore_drop = False  # True while a cold start solves without the drop
         self._replan = False       # the touchdown time was overrun: solve afresh
@@ -339,7 +364,8 @@ class DTLandingController:
             if t < self.t_land - floor:
                 return self.t_land
             self._t_term = max(self.t_land, t + floor)
-        elif t >= self._t_term + self.config.overrun_grace:
+        elif (t >= self._t_term + self.config.overrun_grace
+              and self.config.final_descent_rate <= 0.0):
             self._t_term = t + floor
             # a new problem (the program's time origin moved): solved afresh
             self._replan = True
@@ -764,14 +790,82 @@ class DTLandingController:
 
     def program_commands(self, t: float, state: Any = None) -> dict[str, float]:
         """The current program's commands at t, without re-solving; with the state, the
-        rear lever's pitch stabiliser (k_theta theta + k_q q) is added as in the plan."""
+        rear lever's pitch stabiliser (k_theta theta + k_q q) is added as in the plan,
+        and after T_eff they are the final descent's (:meth:`final_descent`)."""
         a = self.a if self.a is not None else np.zeros(self.config.layout.size)
         t_eff = self.landing_time(t)
+        if state is not None and t > t_eff and self.config.final_descent_rate > 0.0:
+            return self.final_descent(t, state)
         vals = dict(self.config.layout.evaluate(a, t, t_eff))
         if state is not None:
             x = np.asarray(state, dtype=float)
             vals["rear_lever"] = (vals["rear_lever"] + self._k_pitch[0] * float(x[_THETA])
                                   + self._k_pitch[1] * float(x[_Q]))
+        return self._clamped(vals)
+
+    def final_descent(self, t: float, state: FloatArray) -> dict[str, float]:
+        """The commands after T_eff without touchdown: a slow vertical descent.
+
+        The program's values at T are no trim (in its last seconds a plan that a
+        disturbance has left short of the ground asks full thrust, and held they fly
+        the ship up and away), so the side pair's thrust vector is set afresh each
+        cycle from the wanted force (earth axes, N):
+
+            F_up = W_heavy - (m + A33) (e + integral of e dt / (4 tau)) / tau,
+            e = v_f + dh/dt  (the integral, within +-20 m, against the vertical gusts
+                              that carry the ship),
+            F_x  = -(m + A11) (2 w v_g + w^2 (x_E - x_target)),  w = 1 / (4 tau)
+
+        (W_heavy the static heaviness after the drop, v_f ``final_descent_rate``,
+        tau ``final_descent_time_constant``, v_g the ground speed, T_pair the side
+        pair's full-lever static thrust), swivel atan2(F_up, F_x) - theta and lever
+        |F| / T_pair (reversed thrust, lever < 0, for a force down); elevator neutral
+        (no airspeed to speak of); the rear engine, swivelled down, holds the pitch
+        level with the gains that place the
+        pitch pendulum at 0.35 rad/s, damping 0.9 (:func:`pitch_stabiliser_gains`),
+        and an integral of the pitch over 10 s for the trim (the CG off the CV).
+        """
+        cfg = self.config
+        x = np.asarray(state, dtype=float)
+        th = float(x[_THETA])
+        u, w = float(x[_U]), float(x[_W])
+        hdot = u * math.sin(th) - w * math.cos(th)
+        v_g = u * math.cos(th) + w * math.sin(th)
+        tau = cfg.final_descent_time_constant
+        omega = 1.0 / (4.0 * tau)
+        m_x, m_z = self._descent_inertia
+        t_last, integral, pitch_integral = self._descent_integral
+        err_v = cfg.final_descent_rate + hdot  # > 0: sinking slower than v_f
+        if t_last is not None:
+            dt_c = t - t_last
+            integral = min(max(integral + err_v * dt_c, -20.0), 20.0)
+            pitch_integral = min(max(pitch_integral + th * dt_c, -2.0), 2.0)
+        self._descent_integral = (t, integral, pitch_integral)
+        f_up = (self._descent_heaviness * STANDARD_GRAVITY
+                - m_z * (err_v + integral / (4.0 * tau)) / tau)
+        err = float(x[_X_E]) - self.scenario.landing.target_distance
+        f_x = -m_x * (2.0 * omega * v_g + omega ** 2 * err)
+        k_th, k_q = self._descent_pitch_gains
+        mu = math.atan2(f_up, f_x) - th  # in (-pi, pi]
+        lever = math.hypot(f_x, f_up) / self._pair_thrust
+        lo, hi = self._limits["mu"]
+
+        def outside(angle: float) -> float:  # how far the swivel range is [rad]
+            return max(lo - angle, angle - hi, 0.0)
+
+        # reversed thrust along the opposite swivel angle when that one is nearer the
+        # swivel's range (a force down, or back beyond its largest angle)
+        flip = mu + math.pi if mu < 0.0 else mu - math.pi
+        if outside(flip) < outside(mu):
+            mu, lever = flip, -lever
+        vals = {"mu": mu, "lever": lever,
+                "elevator": 0.0,
+                "rear_lever": k_th * (th + pitch_integral / _PITCH_INTEGRAL_TIME)
+                + k_q * float(x[_Q])}
+        return self._clamped(vals)
+
+    def _clamped(self, vals: dict[str, float]) -> dict[str, float]:
+        """Commands from channel values, each within its actuator range."""
         out = {}
         for c, key in (("mu", "mu_side_cmd"), ("lever", "lever_side_cmd"),
                        ("elevator", "elevator"), ("rear_lever", "lever_rear_cmd")):

@@ -419,8 +419,8 @@ class LandingProblem:
         return N_TERMINAL + int(self.hard_ground_speed) - int(not self.level_pitch)
 
     # -- geometry of the terminal conditions ------------------------------------------
-    def _gear_height(self, x: FloatArray, params: FloatArray) -> tuple[float, FloatArray]:
-        """Lowest gear height and its gradient in the state."""
+    def gear_height(self, x: FloatArray) -> tuple[float, FloatArray]:
+        """Lowest gear point's height above the field [m] and its gradient in the state."""
         names = self.model.state_names
         iz, ith = names.index("z_e"), names.index("theta")
         s, c = math.sin(x[ith]), math.cos(x[ith])
@@ -520,8 +520,7 @@ class LandingProblem:
                 cost_grad -= f_after[m.n_states] * dtau
                 _split_at_drop(legs, k_leg, t_drop, params_after)
         jx = state_seed  # dx(T)/dA
-        p_last = segments[-1][1]
-        h, g_h = self._gear_height(x, p_last)
+        h, g_h = self.gear_height(x)
         hdot, g_hdot, vg, g_vg = self._kinematics(x)
         ix, ith, iq = (m.state_names.index(n) for n in ("x_e", "theta", "q"))
         s_vec = np.array([h + self.weights.touchdown_aim_depth,
