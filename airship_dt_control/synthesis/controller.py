@@ -85,8 +85,8 @@ __all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthe
            "pitch_stabiliser_gains"]
 
 FloatArray = NDArray[np.float64]
-_Q, _THETA, _U, _W, _X_E = (dyn.STATE_NAMES.index(n)
-                             for n in ("q", "theta", "u", "w", "x_e"))
+_Q, _THETA, _U, _W, _X_E, _MU_SIDE = (dyn.STATE_NAMES.index(n) for n in (
+    "q", "theta", "u", "w", "x_e", "mu_side"))
 #: integral time of the final descent's pitch trim [s]
 _PITCH_INTEGRAL_TIME = 10.0
 
@@ -157,6 +157,12 @@ class SynthesisConfig:
     final_descent_rate: float = quantity("m/s", ge=0.0, le=2.0, default=0.25)
     #: time constant of the final descent's sink-rate loop [s]
     final_descent_time_constant: float = quantity("s", gt=0.0, le=600.0, default=2.0)
+    #: the sink-rate envelope near the ground (:meth:`DTLandingController.sink_guard`):
+    #: time constant [s] of the side pair's correction of a sink beyond
+    #: flare_sink_rate [m/s] + flare_rate [1/s] * gear height (0: off)
+    flare_time_constant: float = quantity("s", ge=0.0, le=600.0, default=3.0)
+    flare_sink_rate: float = quantity("m/s", gt=0.0, le=2.0, default=0.25)
+    flare_rate: float = quantity("rad/s", ge=0.0, le=10.0, default=0.1)
     regularisation: float = quantity("1", ge=0.0, le=1.0, default=1e-8)
     #: largest change of a command in one step [rad or 1]
     max_step: float = quantity("1", gt=0.0, le=10.0, default=0.5)
@@ -305,8 +311,8 @@ class DTLandingController:
                     self._drop_altitude = bd.altitude
                     self._params_after = self._plan_parameters(after, bd.altitude)
                 final = after
-        #: the final descent's inertias m + A11, m + A33 [kg], static heaviness [kg],
-        #: pitch gains and the side pair's full-lever static thrust [N]
+        #: the final descent's (and sink guard's) inertias m + A11, m + A33 [kg], static
+        #: heaviness [kg], pitch gains and the side pair's full-lever static thrust [N]
         added = added_masses(self.vehicle.hull)
         self._descent_inertia = (final.mass + added.a11, final.mass + added.a33)
         self._descent_heaviness = final.static_heaviness
@@ -790,8 +796,9 @@ class DTLandingController:
 
     def program_commands(self, t: float, state: Any = None) -> dict[str, float]:
         """The current program's commands at t, without re-solving; with the state, the
-        rear lever's pitch stabiliser (k_theta theta + k_q q) is added as in the plan,
-        and after T_eff they are the final descent's (:meth:`final_descent`)."""
+        rear lever's pitch stabiliser (k_theta theta + k_q q) is added as in the plan and
+        the sink-rate envelope's lever (:meth:`sink_guard`); after T_eff they are the
+        final descent's (:meth:`final_descent`)."""
         a = self.a if self.a is not None else np.zeros(self.config.layout.size)
         t_eff = self.landing_time(t)
         if state is not None and t > t_eff and self.config.final_descent_rate > 0.0:
@@ -801,6 +808,7 @@ class DTLandingController:
             x = np.asarray(state, dtype=float)
             vals["rear_lever"] = (vals["rear_lever"] + self._k_pitch[0] * float(x[_THETA])
                                   + self._k_pitch[1] * float(x[_Q]))
+            vals["lever"] = vals["lever"] + self.sink_guard(x)
         return self._clamped(vals)
 
     def final_descent(self, t: float, state: FloatArray) -> dict[str, float]:
@@ -863,6 +871,32 @@ class DTLandingController:
                 "rear_lever": k_th * (th + pitch_integral / _PITCH_INTEGRAL_TIME)
                 + k_q * float(x[_Q])}
         return self._clamped(vals)
+
+    def sink_guard(self, state: FloatArray) -> float:
+        """The side lever the sink-rate envelope adds to the program [1].
+
+        Near the ground the sink rate v = -dh/dt (inertial) may be at most
+        v_lim = v_f + k_f h_gear (v_f ``flare_sink_rate``, k_f ``flare_rate``, h_gear
+        the lowest gear point's height above the field). A gust, or a plan that has
+        traded height for braking, that drives the ship down faster is met at once
+        with the upward force (m + A33) (v - v_lim) / tau of the side pair (tau
+        ``flare_time_constant``), not only through the next cycles' plans, which
+        start from the state it leaves (the plan itself knows no ground):
+        lever = force / (T_pair sin(mu + theta)), T_pair the pair's full-lever static
+        thrust, the sine at least 0.3. Zero inside the envelope (the calm landings).
+        """
+        cfg = self.config
+        if cfg.flare_time_constant <= 0.0:
+            return 0.0
+        x = np.asarray(state, dtype=float)
+        th = float(x[_THETA])
+        sink = float(x[_W]) * math.cos(th) - float(x[_U]) * math.sin(th)
+        h_gear = self.problem.gear_height(x)[0]
+        excess = sink - cfg.flare_sink_rate - cfg.flare_rate * h_gear
+        if excess <= 0.0:
+            return 0.0
+        force = self._descent_inertia[1] * excess / cfg.flare_time_constant
+        return force / (self._pair_thrust * max(math.sin(float(x[_MU_SIDE]) + th), 0.3))
 
     def _clamped(self, vals: dict[str, float]) -> dict[str, float]:
         """Commands from channel values, each within its actuator range."""

@@ -1,4 +1,5 @@
-"""The DT controller's final descent: after the planned touchdown time without a
+"""The DT controller's touchdown protection: the sink-rate envelope near the ground
+(DTLandingController.sink_guard) and, after the planned touchdown time without a
 touchdown (a disturbance left the ship short of the ground), a slow vertical descent
 over the set distance (DTLandingController.final_descent)."""
 
@@ -98,3 +99,24 @@ def test_from_a_hover_short_of_the_ground_it_settles_softly_over_the_target() ->
     assert td.sink_rate == pytest.approx(0.25, abs=0.1)
     assert abs(td.along_track_error) < 1.5
     assert abs(math.degrees(td.pitch)) < 2.0
+
+
+def test_the_sink_guard_acts_beyond_the_envelope_only() -> None:
+    ctl = DTLandingController(SC, CFG)
+    props = MassProperties.from_config(SC.vehicle).with_heaviness(
+        SC.initial.static_heaviness)
+    m_z = props.mass + added_masses(SC.vehicle.hull).a33
+    pair = 2.0 * float(SC.vehicle.propulsion.max_thrust_per_engine.y[0])
+    gear_z = max(z for _, z in SC.vehicle.landing_gear.points)
+    mu = math.radians(60.0)
+    # gear 5 m above the field, level: the envelope is 0.25 + 0.1 * 5 = 0.75 m/s
+    inside = _state(z_e=-(gear_z + 5.0), w=0.7, mu_side=mu)
+    assert ctl.sink_guard(inside) == 0.0
+    fast = _state(z_e=-(gear_z + 5.0), w=2.0, mu_side=mu)
+    want = m_z * (2.0 - 0.75) / CFG.flare_time_constant / (pair * math.sin(mu))
+    assert ctl.sink_guard(fast) == pytest.approx(want, rel=1e-12)
+    ctl.a = np.zeros(ctl.config.layout.size)
+    assert ctl.program_commands(50.0, fast)["lever_side_cmd"] == pytest.approx(
+        min(want, SC.actuator_limits.lever_max))
+    off = DTLandingController(SC, dataclasses.replace(CFG, flare_time_constant=0.0))
+    assert off.sink_guard(fast) == 0.0
