@@ -55,7 +55,7 @@ flare_time_constant: {value: 3, unit: s,
                       note: "0: off. Light turbulence, 50 seeds: sink <= 0.5 22 -> 32 %,
                              mean pitch 5.3 -> 3.7 deg; 1.5 s gave 34 % but 4.6 deg"}
 flare_sink_rate: {value: 0.25, unit: m/s}
-flare_rate: {value: 0.1, unit: rad/s, note: "[1/s]; 0.05 (a tighter envelope) gave 26 %"}
+flare_rate: {value: 0.1, unit: 1/s, note: "0.05 (a tighter envelope) gave 26 %"}
 regularisation: {value: 1.0e-8, unit: "1", note: "added to the KKT Hessian's diagonal"}
 max_step: {value: 0.5, unit: "1", note: "largest change of a command in one step [rad or 1]"}
 line_search_trials: 6

@@ -162,7 +162,7 @@ class SynthesisConfig:
     #: flare_sink_rate [m/s] + flare_rate [1/s] * gear height (0: off)
     flare_time_constant: float = quantity("s", ge=0.0, le=600.0, default=3.0)
     flare_sink_rate: float = quantity("m/s", gt=0.0, le=2.0, default=0.25)
-    flare_rate: float = quantity("rad/s", ge=0.0, le=10.0, default=0.1)
+    flare_rate: float = quantity("1/s", ge=0.0, le=10.0, default=0.1)
     regularisation: float = quantity("1", ge=0.0, le=1.0, default=1e-8)
     #: largest change of a command in one step [rad or 1]
     max_step: float = quantity("1", gt=0.0, le=10.0, default=0.5)
@@ -828,10 +828,11 @@ class DTLandingController:
         tau ``final_descent_time_constant``, v_g the ground speed, T_pair the side
         pair's full-lever static thrust), swivel atan2(F_up, F_x) - theta and lever
         |F| / T_pair (reversed thrust, lever < 0, for a force down); elevator neutral
-        (no airspeed to speak of); the rear engine, swivelled down, holds the pitch
-        level with the gains that place the
-        pitch pendulum at 0.35 rad/s, damping 0.9 (:func:`pitch_stabiliser_gains`),
-        and an integral of the pitch over 10 s for the trim (the CG off the CV).
+        (little airspeed in the hover); the rear engine, swivelled down, holds the pitch
+        level with the gains that place the pitch pendulum at 0.35 rad/s, damping 0.9
+        (:func:`pitch_stabiliser_gains`), and an integral of the pitch over 10 s for the
+        trim (the CG off the CV). Call it once a control cycle: it carries the
+        integrals from the previous call.
         """
         cfg = self.config
         x = np.asarray(state, dtype=float)
