@@ -120,3 +120,29 @@ def test_the_sink_guard_acts_beyond_the_envelope_only() -> None:
         min(want, SC.actuator_limits.lever_max))
     off = DTLandingController(SC, dataclasses.replace(CFG, flare_time_constant=0.0))
     assert off.sink_guard(fast) == 0.0
+
+
+def test_the_phase_names_what_flies_the_ship_between_solves() -> None:
+    from types import SimpleNamespace
+
+    from airship_dt_control.ros.controllers import ControllerAdapter
+
+    ctl = DTLandingController(SC, CFG)
+    ctl.a = np.zeros(ctl.config.layout.size)
+    t_land = SC.landing.landing_time
+    floor = ctl.config.terminal_floor
+    assert ctl.phase(t_land - 60.0) == "PROGRAM"
+    assert ctl.phase(t_land - floor) == "PROGRAM"  # T frozen at the scenario's
+    assert ctl.phase(t_land - 1.0) == "TERMINAL_HOLD"
+    assert ctl.phase(t_land + 1.0) == "FINAL_DESCENT"
+    off = DTLandingController(SC, dataclasses.replace(CFG, final_descent_rate=0.0))
+    off.a = np.zeros(off.config.layout.size)
+    off.landing_time(t_land - floor)
+    assert off.phase(t_land + 1.0) == "TERMINAL_HOLD"  # the program at T, held
+    # the ROS adapter reports it on a cycle without a solve (no fresh cycle report)
+    ctl.last_report = SimpleNamespace(mode="TRACKING")
+    adapter = ControllerAdapter(ctl)
+    adapter._last_report = ctl.last_report
+    info = SimpleNamespace(ballast_dropped=False, time_to_go=0.0)
+    x = _state(x_e=SC.landing.target_distance, z_e=-15.0, w=0.25, mu_side=math.pi / 2)
+    assert adapter(t_land + 1.0, x, info).mode == "FINAL_DESCENT"

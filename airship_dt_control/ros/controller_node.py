@@ -270,7 +270,8 @@ class ControllerNode(Node):
                                   "controller": self.kind, "held_commands": self.held,
                                   "ballast_dropped": self.dropped, **res.values}
         values.setdefault("mode", res.mode)
-        if level == m.OK and res.mode not in ("OK", "SOLVED", "TRACKING", "PROGRAM"):
+        if level == m.OK and res.mode not in ("OK", "SOLVED", "TRACKING", "PROGRAM",
+                                              "TERMINAL_HOLD"):
             level = m.WARN
         self._diagnose(ns, level, text, values)
         if res.path is not None:

@@ -11,8 +11,9 @@
   terminal hold and ballast-drop notification), or, for a controller with only
   ``commands(t, state)``, that. A controller's ``last_report`` (when it has one) gives
   the cycle's report values (diagnostics) when the cycle made a new one, else the mode
-  is ``PROGRAM`` (the current program applied without a solve); ``predicted_path(t,
-  state)`` the path when there is one.
+  is the controller's ``phase(t)`` when it has one (the DT controller: ``PROGRAM``,
+  ``TERMINAL_HOLD`` or ``FINAL_DESCENT``), else ``PROGRAM`` (the current program applied
+  without a solve); ``predicted_path(t, state)`` the path when there is one.
 - :func:`control_info`: the :class:`airship_sim.simulation.ControlInfo` a controller sees,
   rebuilt from what is on the topics (tick, ballast-drop event, wind).
 """
@@ -167,7 +168,9 @@ class ControllerAdapter:
         fresh = report is not None and report is not self._last_report
         self._last_report = report
         if report is not None and not fresh:
-            values: dict[str, Any] = {"mode": "PROGRAM"}
+            # no solve this cycle: the controller's phase when it tells one
+            phase = getattr(c, "phase", None)
+            values: dict[str, Any] = {"mode": phase(t) if callable(phase) else "PROGRAM"}
         else:
             values = _report_values(report)
         mode = str(values.get("mode", "OK"))

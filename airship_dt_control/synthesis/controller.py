@@ -383,6 +383,14 @@ class DTLandingController:
         the horizon vanishes)."""
         return self.landing_time(t) - t < self.config.terminal_hold
 
+    def phase(self, t: float) -> str:
+        """What flies the ship at t without a solve: ``FINAL_DESCENT`` (after T_eff,
+        :meth:`final_descent`), ``TERMINAL_HOLD`` (the last ``terminal_hold`` seconds,
+        the program as it stands) or ``PROGRAM`` (the current program between solves)."""
+        if self.config.final_descent_rate > 0.0 and t > self.landing_time(t):
+            return "FINAL_DESCENT"
+        return "TERMINAL_HOLD" if self.in_hold(t) else "PROGRAM"
+
     def fixed_inputs(self) -> dict[str, float]:
         """The synthesis model's inputs that the program does not set: rear engine
         swivelled down, the wind (earth axes: mean wind plus the measured gust decaying,
