@@ -49,6 +49,10 @@ final_descent_rate: {value: 0.25, unit: m/s,
                             over the set distance (the program's final commands, held, flew 9
                             of 50 light-turbulence landings up and away); 0: off"}
 final_descent_time_constant: {value: 2, unit: s, note: "of its sink-rate loop"}
+final_descent_pitch_frequency: {value: 0.35, unit: rad/s,
+                                note: "its pitch hold on the rear engine: the pitch pendulum
+                                       (25 s free) placed at this frequency"}
+final_descent_pitch_damping: {value: 0.9, unit: "1"}
 # the sink-rate envelope near the ground: the side pair corrects a sink beyond
 # flare_sink_rate + flare_rate x gear height at once (the plan knows no ground)
 flare_time_constant: {value: 3, unit: s,

@@ -85,10 +85,12 @@ __all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthe
            "pitch_stabiliser_gains"]
 
 FloatArray = NDArray[np.float64]
-_Q, _THETA, _U, _W, _X_E, _MU_SIDE = (dyn.STATE_NAMES.index(n) for n in (
-    "q", "theta", "u", "w", "x_e", "mu_side"))
+_Q, _THETA, _X_E, _MU_SIDE = (dyn.STATE_NAMES.index(n)
+                              for n in ("q", "theta", "x_e", "mu_side"))
 #: integral time of the final descent's pitch trim [s]
 _PITCH_INTEGRAL_TIME = 10.0
+#: the least sine of the side thrust's angle above the horizon in the sink guard's lever
+_GUARD_MIN_TILT = 0.3
 
 
 def _damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> FloatArray:
@@ -157,6 +159,10 @@ class SynthesisConfig:
     final_descent_rate: float = quantity("m/s", ge=0.0, le=2.0, default=0.25)
     #: time constant of the final descent's sink-rate loop [s]
     final_descent_time_constant: float = quantity("s", gt=0.0, le=600.0, default=2.0)
+    #: the final descent's pitch hold on the rear engine (:func:`pitch_stabiliser_gains`):
+    #: closed-loop frequency of the pitch pendulum [rad/s] and damping
+    final_descent_pitch_frequency: float = quantity("rad/s", ge=0.0, le=5.0, default=0.35)
+    final_descent_pitch_damping: float = quantity("1", ge=0.0, le=5.0, default=0.9)
     #: the sink-rate envelope near the ground (:meth:`DTLandingController.sink_guard`):
     #: time constant [s] of the side pair's correction of a sink beyond
     #: flare_sink_rate [m/s] + flare_rate [1/s] * gear height (0: off)
@@ -319,7 +325,9 @@ class DTLandingController:
         #: the final descent's last time [s] and integrals of its sink error [m] and
         #: pitch [rad s]
         self._descent_integral: tuple[float | None, float, float] = (None, 0.0, 0.0)
-        self._descent_pitch_gains = pitch_stabiliser_gains(self.vehicle, final, 0.35, 0.9)
+        self._descent_pitch_gains = pitch_stabiliser_gains(
+            self.vehicle, final, cfg.final_descent_pitch_frequency,
+            cfg.final_descent_pitch_damping)
         self._pair_thrust = 2.0 * float(self.vehicle.propulsion.max_thrust_per_engine.y[0])
         self._dropped = False
         self._ignore_drop = False  # True while a cold start solves without the drop
@@ -387,9 +395,13 @@ class DTLandingController:
         """What flies the ship at t without a solve: ``FINAL_DESCENT`` (after T_eff,
         :meth:`final_descent`), ``TERMINAL_HOLD`` (the last ``terminal_hold`` seconds,
         the program as it stands) or ``PROGRAM`` (the current program between solves)."""
-        if self.config.final_descent_rate > 0.0 and t > self.landing_time(t):
+        if self.in_final_descent(t):
             return "FINAL_DESCENT"
         return "TERMINAL_HOLD" if self.in_hold(t) else "PROGRAM"
+
+    def in_final_descent(self, t: float) -> bool:
+        """True after T_eff when the final descent is on (``final_descent_rate`` > 0)."""
+        return self.config.final_descent_rate > 0.0 and t > self.landing_time(t)
 
     def fixed_inputs(self) -> dict[str, float]:
         """The synthesis model's inputs that the program does not set: rear engine
@@ -809,7 +821,7 @@ class DTLandingController:
         final descent's (:meth:`final_descent`)."""
         a = self.a if self.a is not None else np.zeros(self.config.layout.size)
         t_eff = self.landing_time(t)
-        if state is not None and t > t_eff and self.config.final_descent_rate > 0.0:
+        if state is not None and self.in_final_descent(t):
             return self.final_descent(t, state)
         vals = dict(self.config.layout.evaluate(a, t, t_eff))
         if state is not None:
@@ -837,7 +849,8 @@ class DTLandingController:
         pair's full-lever static thrust), swivel atan2(F_up, F_x) - theta and lever
         |F| / T_pair (reversed thrust, lever < 0, for a force down); elevator neutral
         (little airspeed in the hover); the rear engine, swivelled down, holds the pitch
-        level with the gains that place the pitch pendulum at 0.35 rad/s, damping 0.9
+        level with the gains that place the pitch pendulum at
+        ``final_descent_pitch_frequency`` with ``final_descent_pitch_damping``
         (:func:`pitch_stabiliser_gains`), and an integral of the pitch over 10 s for the
         trim (the CG off the CV). Call it once a control cycle: it carries the
         integrals from the previous call.
@@ -845,9 +858,7 @@ class DTLandingController:
         cfg = self.config
         x = np.asarray(state, dtype=float)
         th = float(x[_THETA])
-        u, w = float(x[_U]), float(x[_W])
-        hdot = u * math.sin(th) - w * math.cos(th)
-        v_g = u * math.cos(th) + w * math.sin(th)
+        hdot, _, v_g, _ = self.problem.kinematics(x)
         tau = cfg.final_descent_time_constant
         omega = 1.0 / (4.0 * tau)
         m_x, m_z = self._descent_inertia
@@ -898,14 +909,14 @@ class DTLandingController:
         if cfg.flare_time_constant <= 0.0:
             return 0.0
         x = np.asarray(state, dtype=float)
-        th = float(x[_THETA])
-        sink = float(x[_W]) * math.cos(th) - float(x[_U]) * math.sin(th)
+        sink = -self.problem.kinematics(x)[0]
         h_gear = self.problem.gear_height(x)[0]
         excess = sink - cfg.flare_sink_rate - cfg.flare_rate * h_gear
         if excess <= 0.0:
             return 0.0
         force = self._descent_inertia[1] * excess / cfg.flare_time_constant
-        return force / (self._pair_thrust * max(math.sin(float(x[_MU_SIDE]) + th), 0.3))
+        tilt = math.sin(float(x[_MU_SIDE]) + float(x[_THETA]))
+        return force / (self._pair_thrust * max(tilt, _GUARD_MIN_TILT))
 
     def _clamped(self, vals: dict[str, float]) -> dict[str, float]:
         """Commands from channel values, each within its actuator range."""

@@ -435,7 +435,7 @@ class LandingProblem:
         assert best is not None
         return best
 
-    def _kinematics(self, x: FloatArray) -> tuple[float, FloatArray, float, FloatArray]:
+    def kinematics(self, x: FloatArray) -> tuple[float, FloatArray, float, FloatArray]:
         """Vertical speed dh/dt and ground speed dx_E/dt, with gradients."""
         names = self.model.state_names
         iu, iw, ith = names.index("u"), names.index("w"), names.index("theta")
@@ -521,7 +521,7 @@ class LandingProblem:
                 _split_at_drop(legs, k_leg, t_drop, params_after)
         jx = state_seed  # dx(T)/dA
         h, g_h = self.gear_height(x)
-        hdot, g_hdot, vg, g_vg = self._kinematics(x)
+        hdot, g_hdot, vg, g_vg = self.kinematics(x)
         ix, ith, iq = (m.state_names.index(n) for n in ("x_e", "theta", "q"))
         s_vec = np.array([h + self.weights.touchdown_aim_depth,
                           hdot + self.weights.touchdown_sink_rate, x[ix] - self.x_target,
