@@ -53,6 +53,32 @@ final_descent_pitch_frequency: {value: 0.35, unit: rad/s,
                                 note: "its pitch hold on the rear engine: the pitch pendulum
                                        (25 s free) placed at this frequency"}
 final_descent_pitch_damping: {value: 0.9, unit: "1"}
+# the final descent takes over for good once the lowest gear is below this height (after
+# the ballast drop): in light turbulence the program alone met the ground before T in 29
+# of 50 landings, none below 0.5 m/s; handed over at 6 m, 46 of 50 touched down below
+# 0.5 m/s (3 m: 35 of 46; 10 m: 5 runs without touchdown)
+final_descent_height: {value: 6, unit: m, note: "0: the final descent only after T"}
+# its sink reference (airship_dt_control.synthesis.descent.sink_reference): the envelope
+# min(final_descent_rate, touch_rate + slope x gear height) within the capture radius of the
+# set distance, elsewhere timed so that the gear meets the ground as the ship reaches it
+final_descent_touch_rate: {value: 0.06, unit: m/s}
+final_descent_slope: {value: 0.04, unit: 1/s}
+final_descent_hover_height: {value: 1.5, unit: m,
+                             note: "off the set distance it waits at this gear height"}
+final_descent_capture: {value: 4, unit: m}
+final_descent_patience: {value: 40, unit: s,
+                         note: "then the envelope wherever the ship is (without it, 8 of 50
+                                light landings hovered on to the time limit)"}
+final_descent_position_frequency: {value: 0.125, unit: rad/s,
+                                   note: "along-track loop, damping 1; 0.25 limit-cycles
+                                          with the rate-limited swivel in calm air"}
+final_descent_capture_frequency: {value: 0.3, unit: rad/s,
+                                  note: "within the capture radius: the calm landing's last
+                                         metres (0.125 left it 1.5 m short)"}
+final_descent_speed_cap: {value: 1.0, unit: m/s}
+final_descent_braking: {value: 0.03, unit: m/s^2,
+                        note: "the speed command stays below sqrt(2 x this x distance): after
+                               the drop the level ship brakes with about 0.16 kN"}
 # the sink-rate envelope near the ground: the side pair corrects a sink beyond
 # flare_sink_rate + flare_rate x gear height at once (the plan knows no ground)
 flare_time_constant: {value: 3, unit: s,

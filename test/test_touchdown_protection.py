@@ -1,7 +1,7 @@
 """The DT controller's touchdown protection: the sink-rate envelope near the ground
-(DTLandingController.sink_guard) and, after the planned touchdown time without a
-touchdown (a disturbance left the ship short of the ground), a slow vertical descent
-over the set distance (DTLandingController.final_descent)."""
+(DTLandingController.sink_guard) and the final descent (DTLandingController.final_descent,
+the law of airship_dt_control.synthesis.descent), which takes over below a gear height or
+after the planned touchdown time without a touchdown."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from airship_dt_control.synthesis.controller import DTLandingController, SynthesisConfig
+from airship_dt_control.synthesis.descent import DescentSettings, sink_reference
 from airship_sim import dynamics as dyn
 from airship_sim.atmosphere import STANDARD_GRAVITY
 from airship_sim.scenario import load_scenario, scenario_dir
@@ -30,6 +31,34 @@ def _state(**values: float) -> np.ndarray:
     return x
 
 
+def _settings(**changes: float) -> DescentSettings:
+    base = dict(nominal_rate=0.25, touch_rate=0.06, slope=0.04, hover_height=1.5, capture=4.0,
+                patience=40.0, time_constant=2.0, position_frequency=0.125, capture_frequency=0.25,
+                speed_cap=1.0, braking=0.03, pitch_gains=(0.0, 0.0))
+    base.update(changes)
+    return DescentSettings(**base)  # type: ignore[arg-type]
+
+
+def test_the_sink_reference_catches_the_set_distance_as_the_ship_passes() -> None:
+    s = _settings()
+    env = lambda h: min(0.25, 0.06 + 0.04 * h)  # noqa: E731  the envelope
+    # over the point: the envelope, capped at v_f, v_0 at the ground
+    assert sink_reference(2.0, 1.0, 0.5, 0.0, s) == pytest.approx(env(2.0))
+    assert sink_reference(10.0, 0.0, 0.0, 0.0, s) == pytest.approx(0.25)
+    assert sink_reference(-0.5, 0.0, 0.0, 0.0, s) == pytest.approx(0.06)
+    # off the point: down the envelope to the hover height, then wait there
+    for e, v in ((-20.0, 1.0), (20.0, 0.5), (-20.0, -0.5), (10.0, 0.0)):
+        assert sink_reference(4.0, e, v, 0.0, s) == pytest.approx(env(4.0))
+    assert sink_reference(1.5, 20.0, 0.5, 0.0, s) == 0.0   # moving away
+    assert sink_reference(1.0, -10.0, 0.01, 0.0, s) == 0.0  # nearly still
+    # from the hover height, closing: timed to meet the ground at the point
+    assert sink_reference(1.0, -10.0, 1.0, 0.0, s) == pytest.approx(0.1)  # 10 s to go
+    assert sink_reference(1.0, 10.0, -0.5, 0.0, s) == pytest.approx(0.05)
+    assert sink_reference(1.0, -6.0, 2.0, 0.0, s) == pytest.approx(env(1.0))  # at most
+    # out of patience: the envelope wherever the ship is
+    assert sink_reference(1.0, 10.0, 0.5, 40.0, s) == pytest.approx(env(1.0))
+
+
 def test_hover_over_the_target_asks_the_heaviness_less_the_sink_correction() -> None:
     ctl = DTLandingController(SC, CFG)
     x = _state(x_e=SC.landing.target_distance, z_e=-15.0, mu_side=math.pi / 2)
@@ -38,23 +67,32 @@ def test_hover_over_the_target_asks_the_heaviness_less_the_sink_correction() -> 
         SC.initial.static_heaviness)
     m_z = props.mass + added_masses(SC.vehicle.hull).a33
     pair = 2.0 * float(SC.vehicle.propulsion.max_thrust_per_engine.y[0])
-    # at rest the sink is 0.25 m/s short of v_f: less than the weight's share
-    f_up = props.static_heaviness * STANDARD_GRAVITY - m_z * 0.25 / 2.0
+    gear = 15.0 - max(z for _, z in SC.vehicle.landing_gear.points)
+    v_ref = min(0.25, 0.06 + 0.04 * gear)  # the envelope over the point
+    assert ctl.descent.last_sink_reference == pytest.approx(v_ref)
+    # at rest the sink is v_ref short: less than the weight's share, all on the side
+    # pair (level and still: the rear engine's pitch hold asks nothing yet)
+    f_up = props.static_heaviness * STANDARD_GRAVITY - m_z * v_ref / 2.0
     assert f_up > 0.0
-    assert out["mu_side_cmd"] == pytest.approx(math.pi / 2)
     assert out["lever_side_cmd"] == pytest.approx(f_up / pair)
-    assert out["elevator"] == 0.0
     assert out["lever_rear_cmd"] == 0.0
+    assert out["elevator"] == 0.0
+    # the 4 m/s head wind's hull drag is met ahead of the position error: tilted forward
+    hull = SC.vehicle.hull
+    drag = 0.5 * 1.225 * hull.axial_drag_coefficient * hull.envelope_volume ** (2 / 3) * 16.0
+    assert out["mu_side_cmd"] == pytest.approx(math.atan2(f_up, drag), rel=1e-9)
 
 
 def test_a_climb_gets_reversed_thrust_and_a_position_ahead_a_swivel_back() -> None:
     ctl = DTLandingController(SC, CFG)
-    climbing = _state(x_e=SC.landing.target_distance, z_e=-15.0, w=-1.0)
+    climbing = _state(x_e=SC.landing.target_distance, z_e=-15.0, w=-1.0, mu_side=math.pi / 2)
     out = ctl.final_descent(200.0, climbing)
     assert out["lever_side_cmd"] < 0.0
-    assert out["mu_side_cmd"] == pytest.approx(math.pi / 2, abs=1e-9)
+    # thrust reversed along the vertical, a little back against the head wind's drag
+    assert math.pi / 2 < out["mu_side_cmd"] < math.pi / 2 + 0.05
     ctl = DTLandingController(SC, CFG)
-    ahead = _state(x_e=SC.landing.target_distance + 20.0, z_e=-15.0, w=0.25)
+    ahead = _state(x_e=SC.landing.target_distance + 20.0, z_e=-15.0, w=0.25,
+                   mu_side=math.pi / 2)
     out = ctl.final_descent(200.0, ahead)
     assert out["mu_side_cmd"] > math.pi / 2  # tilted back
     assert out["lever_side_cmd"] > 0.0
@@ -96,9 +134,32 @@ def test_from_a_hover_short_of_the_ground_it_settles_softly_over_the_target() ->
     res = simulate(sc, law)
     td = res.touchdown
     assert td is not None, res.outcome
-    assert td.sink_rate == pytest.approx(0.25, abs=0.1)
-    assert abs(td.along_track_error) < 1.5
+    # within the capture radius: down the envelope to about v_0 at the ground
+    assert td.sink_rate == pytest.approx(0.06, abs=0.04)
+    assert abs(td.along_track_error) < 1.0
     assert abs(math.degrees(td.pitch)) < 2.0
+
+
+def test_below_the_handover_height_the_final_descent_flies_for_good() -> None:
+    gear_z = max(z for _, z in SC.vehicle.landing_gear.points)
+    ctl = DTLandingController(SC, CFG)  # the default landing plans no ballast drop
+    ctl.a = np.zeros(ctl.config.layout.size)
+    high = _state(x_e=900.0, z_e=-(gear_z + 6.5))
+    low = _state(x_e=900.0, z_e=-(gear_z + 5.5))
+    assert not ctl.check_descent_height(100.0, high)
+    assert ctl.phase(100.0) == "PROGRAM"
+    assert ctl.check_descent_height(100.1, low)
+    assert ctl.phase(100.2) == "FINAL_DESCENT"
+    assert ctl.check_descent_height(100.3, high)  # for good: no return to the program
+    assert ctl.program_commands(100.3, high) == ctl.final_descent(100.3, high)
+    off = DTLandingController(SC, dataclasses.replace(CFG, final_descent_height=0.0))
+    assert not off.check_descent_height(100.0, low)
+    # with a drop planned, not before the drop (the law is for the touchdown's masses)
+    turb = load_scenario(scenario_dir() / "turbulent_landing.yaml")
+    ctl = DTLandingController(turb, CFG)
+    assert not ctl.check_descent_height(100.0, low)
+    ctl.notify_ballast_drop()
+    assert ctl.check_descent_height(100.1, low)
 
 
 def test_the_sink_guard_acts_beyond_the_envelope_only() -> None:

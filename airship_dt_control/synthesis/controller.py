@@ -73,12 +73,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from airship_sim import dynamics as dyn
-from airship_sim.atmosphere import STANDARD_GRAVITY
+from airship_sim.atmosphere import STANDARD_GRAVITY, isa_density
 from airship_sim.config import integer, load_dataclass, quantity
 from airship_sim.scenario import Scenario, scenario_dir
 from airship_sim.simulation import segment_parameters
 from airship_sim.vehicle import MassProperties, VehicleConfig, added_masses, drop_tank
 
+from .descent import DescentPlant, DescentSettings, TerminalDescent
 from .problem import LandingProblem, ProblemEvaluation, ProgramLayout, SynthesisWeights
 
 __all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthesis_config",
@@ -87,8 +88,6 @@ __all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthe
 FloatArray = NDArray[np.float64]
 _Q, _THETA, _X_E, _MU_SIDE = (dyn.STATE_NAMES.index(n)
                               for n in ("q", "theta", "x_e", "mu_side"))
-#: integral time of the final descent's pitch trim [s]
-_PITCH_INTEGRAL_TIME = 10.0
 #: the least sine of the side thrust's angle above the horizon in the sink guard's lever
 _GUARD_MIN_TILT = 0.3
 
@@ -163,6 +162,29 @@ class SynthesisConfig:
     #: closed-loop frequency of the pitch pendulum [rad/s] and damping
     final_descent_pitch_frequency: float = quantity("rad/s", ge=0.0, le=5.0, default=0.35)
     final_descent_pitch_damping: float = quantity("1", ge=0.0, le=5.0, default=0.9)
+    #: the lowest gear's height below which (after the ballast drop, when one is
+    #: planned) the final descent takes over from the program for good [m] (0: only
+    #: after T_eff)
+    final_descent_height: float = quantity("m", ge=0.0, le=100.0, default=6.0)
+    #: the final descent's sink envelope min(final_descent_rate, touch rate + slope *
+    #: gear height) [m/s, 1/s] (:func:`~airship_dt_control.synthesis.descent.sink_reference`)
+    final_descent_touch_rate: float = quantity("m/s", gt=0.0, le=2.0, default=0.06)
+    final_descent_slope: float = quantity("1/s", ge=0.0, le=10.0, default=0.04)
+    #: off the set distance it waits at this gear height until the ship closes on it [m]
+    final_descent_hover_height: float = quantity("m", ge=0.0, le=100.0, default=1.5)
+    #: within this of the set distance it descends on the envelope [m]
+    final_descent_capture: float = quantity("m", ge=0.0, le=1000.0, default=4.0)
+    #: after this long in the final descent it descends on the envelope wherever it is [s]
+    final_descent_patience: float = quantity("s", ge=0.0, le=3600.0, default=40.0)
+    #: closed-loop frequency of its along-track position loop (damping 1) [rad/s]
+    final_descent_position_frequency: float = quantity("rad/s", gt=0.0, le=5.0,
+                                                       default=0.125)
+    #: ... within the capture radius (at least final_descent_position_frequency) [rad/s]
+    final_descent_capture_frequency: float = quantity("rad/s", gt=0.0, le=5.0, default=0.3)
+    #: its speed command towards the set distance at most this [m/s], and slow enough to
+    #: stop there at this deceleration [m/s^2]
+    final_descent_speed_cap: float = quantity("m/s", gt=0.0, le=20.0, default=1.0)
+    final_descent_braking: float = quantity("m/s^2", gt=0.0, le=10.0, default=0.03)
     #: the sink-rate envelope near the ground (:meth:`DTLandingController.sink_guard`):
     #: time constant [s] of the side pair's correction of a sink beyond
     #: flare_sink_rate [m/s] + flare_rate [1/s] * gear height (0: off)
@@ -317,22 +339,19 @@ class DTLandingController:
                     self._drop_altitude = bd.altitude
                     self._params_after = self._plan_parameters(after, bd.altitude)
                 final = after
-        #: the final descent's (and sink guard's) inertias m + A11, m + A33 [kg], static
-        #: heaviness [kg], pitch gains and the side pair's full-lever static thrust [N]
+        #: the final descent's (and sink guard's) inertias m + A11, m + A33 [kg] after the
+        #: drop and the side pair's full-lever static thrust [N]
         added = added_masses(self.vehicle.hull)
         self._descent_inertia = (final.mass + added.a11, final.mass + added.a33)
-        self._descent_heaviness = final.static_heaviness
-        #: the final descent's last time [s] and integrals of its sink error [m] and
-        #: pitch [rad s]
-        self._descent_integral: tuple[float | None, float, float] = (None, 0.0, 0.0)
-        self._descent_pitch_gains = pitch_stabiliser_gains(
-            self.vehicle, final, cfg.final_descent_pitch_frequency,
-            cfg.final_descent_pitch_damping)
+        self._final_props = final
         self._pair_thrust = 2.0 * float(self.vehicle.propulsion.max_thrust_per_engine.y[0])
+        self._drop_planned = bd is not None
         self._dropped = False
         self._ignore_drop = False  # True while a cold start solves without the drop
         self._replan = False       # the touchdown time was overrun: solve afresh
         self.wind = (scenario.wind_config.mean_ug_mps, 0.0)
+        #: the along-track wind measured last (earth axes) [m/s], the mean without air data
+        self._air_u = scenario.wind_config.mean_ug_mps
         self.a: FloatArray | None = None
         self.last_good: FloatArray | None = None
         self.last_report: CycleReport | None = None
@@ -354,8 +373,38 @@ class DTLandingController:
                         "lever": (lim.lever_min, lim.lever_max),
                         "rear_lever": (lim.lever_min, lim.lever_max),
                         "elevator": (-lim.elevator, lim.elevator)}
+        self.descent = self._make_descent()
+        #: the time the final descent took over before T_eff (the gear below
+        #: ``final_descent_height``) [s]; None while the program flies
+        self._descent_from: float | None = None
 
     # -- the parts of one cycle ---------------------------------------------------------
+    def _make_descent(self) -> TerminalDescent:
+        """The final descent's law for the touchdown mass properties (after a drop)."""
+        cfg, veh, final = self.config, self.vehicle, self._final_props
+        prop = veh.propulsion
+        plant = DescentPlant(
+            mass_x=self._descent_inertia[0], mass_z=self._descent_inertia[1],
+            heaviness=final.static_heaviness * STANDARD_GRAVITY,
+            pair_thrust=self._pair_thrust,
+            rear_thrust=float(prop.max_thrust_per_engine.y[0]),
+            drag_area=veh.hull.axial_drag_coefficient * veh.hull.envelope_volume ** (2 / 3),
+            air_density=float(isa_density(0.0)),
+            target=self.scenario.landing.target_distance,
+            swivel_range=self._limits["mu"], rear_up=self._rear_down,
+            lever_range=self._limits["lever"])
+        settings = DescentSettings(
+            nominal_rate=cfg.final_descent_rate, touch_rate=cfg.final_descent_touch_rate,
+            slope=cfg.final_descent_slope, hover_height=cfg.final_descent_hover_height,
+            capture=cfg.final_descent_capture, patience=cfg.final_descent_patience,
+            time_constant=cfg.final_descent_time_constant,
+            position_frequency=cfg.final_descent_position_frequency,
+            capture_frequency=cfg.final_descent_capture_frequency,
+            speed_cap=cfg.final_descent_speed_cap, braking=cfg.final_descent_braking,
+            pitch_gains=pitch_stabiliser_gains(veh, final, cfg.final_descent_pitch_frequency,
+                                               cfg.final_descent_pitch_damping))
+        return TerminalDescent(plant, settings)
+
     def notify_ballast_drop(self, params_after: FloatArray | None = None) -> None:
         """The ballast was dropped: later cycles plan with the new mass properties."""
         self._dropped = True
@@ -400,8 +449,27 @@ class DTLandingController:
         return "TERMINAL_HOLD" if self.in_hold(t) else "PROGRAM"
 
     def in_final_descent(self, t: float) -> bool:
-        """True after T_eff when the final descent is on (``final_descent_rate`` > 0)."""
-        return self.config.final_descent_rate > 0.0 and t > self.landing_time(t)
+        """True when the final descent flies the ship (``final_descent_rate`` > 0): after
+        T_eff, or from the cycle the lowest gear came below ``final_descent_height``
+        (:meth:`check_descent_height`)."""
+        if self.config.final_descent_rate <= 0.0:
+            return False
+        return (self._descent_from is not None and t >= self._descent_from) \
+            or t > self.landing_time(t)
+
+    def check_descent_height(self, t: float, state: Any) -> bool:
+        """Hand the ship to the final descent for good when its lowest gear is below
+        ``final_descent_height`` (after the ballast drop, when one is planned: the
+        descent's law is written for the touchdown's mass properties). True when the
+        final descent flies the ship at t."""
+        cfg = self.config
+        if (self._descent_from is None and cfg.final_descent_rate > 0.0
+                and cfg.final_descent_height > 0.0
+                and (self._dropped or not self._drop_planned)
+                and self.problem.gear_height(np.asarray(state, dtype=float))[0]
+                < cfg.final_descent_height):
+            self._descent_from = float(t)
+        return self.in_final_descent(t)
 
     def fixed_inputs(self) -> dict[str, float]:
         """The synthesis model's inputs that the program does not set: rear engine
@@ -801,9 +869,12 @@ class DTLandingController:
 
         if info is not None and getattr(info, "ballast_dropped", False) and not self._dropped:
             self.notify_ballast_drop()
-        due = self.a is None or (not self.in_hold(t) and (
-            self.config.resolve_period <= 0.0 or t >= self._next_solve - 1e-9))
+        if info is not None and hasattr(info, "wind_u"):
+            self._air_u = float(info.wind_u)
         x = np.asarray(state, dtype=float)
+        descending = self.a is not None and self.check_descent_height(t, x)
+        due = self.a is None or (not descending and not self.in_hold(t) and (
+            self.config.resolve_period <= 0.0 or t >= self._next_solve - 1e-9))
         if due:
             self.measure_wind(t, info)
             out = self.commands(t, x)
@@ -832,64 +903,18 @@ class DTLandingController:
         return self._clamped(vals)
 
     def final_descent(self, t: float, state: FloatArray) -> dict[str, float]:
-        """The commands after T_eff without touchdown: a slow vertical descent.
-
-        The program's values at T are no trim (in its last seconds a plan that a
-        disturbance has left short of the ground asks full thrust, and held they fly
-        the ship up and away), so the side pair's thrust vector is set afresh each
-        cycle from the wanted force (earth axes, N):
-
-            F_up = W_heavy - (m + A33) (e + integral of e dt / (4 tau)) / tau,
-            e = v_f + dh/dt  (the integral, within +-20 m, against the vertical gusts
-                              that carry the ship),
-            F_x  = -(m + A11) (2 w v_g + w^2 (x_E - x_target)),  w = 1 / (4 tau)
-
-        (W_heavy the static heaviness after the drop, v_f ``final_descent_rate``,
-        tau ``final_descent_time_constant``, v_g the ground speed, T_pair the side
-        pair's full-lever static thrust), swivel atan2(F_up, F_x) - theta and lever
-        |F| / T_pair (reversed thrust, lever < 0, for a force down); elevator neutral
-        (little airspeed in the hover); the rear engine, swivelled down, holds the pitch
-        level with the gains that place the pitch pendulum at
-        ``final_descent_pitch_frequency`` with ``final_descent_pitch_damping``
-        (:func:`pitch_stabiliser_gains`), and an integral of the pitch over 10 s for the
-        trim (the CG off the CV). Call it once a control cycle: it carries the
-        integrals from the previous call.
-        """
-        cfg = self.config
+        """The final descent's commands at t: the law of
+        :mod:`airship_dt_control.synthesis.descent` (:attr:`descent`, a slow descent
+        over the set distance timed to meet the ground there, the thrust vector set
+        afresh each cycle from the wanted force; the program's values are no trim to
+        hold), within the actuators' ranges. Call it once a control cycle: the law
+        carries its integrals from call to call."""
         x = np.asarray(state, dtype=float)
-        th = float(x[_THETA])
         hdot, _, v_g, _ = self.problem.kinematics(x)
-        tau = cfg.final_descent_time_constant
-        omega = 1.0 / (4.0 * tau)
-        m_x, m_z = self._descent_inertia
-        t_last, integral, pitch_integral = self._descent_integral
-        err_v = cfg.final_descent_rate + hdot  # > 0: sinking slower than v_f
-        if t_last is not None:
-            dt_c = t - t_last
-            integral = min(max(integral + err_v * dt_c, -20.0), 20.0)
-            pitch_integral = min(max(pitch_integral + th * dt_c, -2.0), 2.0)
-        self._descent_integral = (t, integral, pitch_integral)
-        f_up = (self._descent_heaviness * STANDARD_GRAVITY
-                - m_z * (err_v + integral / (4.0 * tau)) / tau)
-        err = float(x[_X_E]) - self.scenario.landing.target_distance
-        f_x = -m_x * (2.0 * omega * v_g + omega ** 2 * err)
-        k_th, k_q = self._descent_pitch_gains
-        mu = math.atan2(f_up, f_x) - th  # in (-pi, pi]
-        lever = math.hypot(f_x, f_up) / self._pair_thrust
-        lo, hi = self._limits["mu"]
-
-        def outside(angle: float) -> float:  # how far the swivel range is [rad]
-            return max(lo - angle, angle - hi, 0.0)
-
-        # reversed thrust along the opposite swivel angle when that one is nearer the
-        # swivel's range (a force down, or back beyond its largest angle)
-        flip = mu + math.pi if mu < 0.0 else mu - math.pi
-        if outside(flip) < outside(mu):
-            mu, lever = flip, -lever
-        vals = {"mu": mu, "lever": lever,
-                "elevator": 0.0,
-                "rear_lever": k_th * (th + pitch_integral / _PITCH_INTEGRAL_TIME)
-                + k_q * float(x[_Q])}
+        vals = self.descent.commands(
+            t, theta=float(x[_THETA]), q=float(x[_Q]), x_e=float(x[_X_E]),
+            side_swivel=float(x[_MU_SIDE]), climb_rate=hdot, ground_speed=v_g,
+            gear_height=self.problem.gear_height(x)[0], wind_u=self._air_u)
         return self._clamped(vals)
 
     def sink_guard(self, state: FloatArray) -> float:

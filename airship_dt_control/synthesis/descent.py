@@ -1,0 +1,216 @@
+"""The terminal descent: the feedback law that flies the DT landing's last metres.
+
+The program of eqs. 10-13 is a whole-horizon plan re-solved from the current state;
+close to the ground it cannot reject the gusts of the last seconds (in light
+turbulence 29 of 50 landings met the ground before T, none of them at a sink below
+0.5 m/s). Once the lowest gear is below ``final_descent_height`` (after the ballast
+drop, when one is planned), or at T_eff without a touchdown, the controller hands the
+ship to this law for good (:class:`TerminalDescent`, a terminal phase in the sense of
+the issue: the end of the horizon made well conditioned by taking it out of the plan).
+
+The law sets the engines afresh each control cycle from the forces wanted in earth
+axes (x_E forward along the track, up positive, N):
+
+    F_up = W_h - (m + A33) (e + integral of e dt / (4 tau)) / tau,
+    e = v_ref + dh/dt     (> 0: sinking slower than wanted; the integral, within
+                           +-20 m, against the vertical gusts that carry the ship),
+    F_x  = (m + A11) 2 w (v_c - v_g) + D,   v_c = -w (x_E - x_target) / 2 within +-v_lim,
+    v_lim = min(v_max, sqrt(2 a_b |x_E - x_target|))
+
+W_h the static heaviness after the drop [N], tau ``final_descent_time_constant``,
+w ``final_descent_position_frequency`` (for small errors F_x is the PD with damping 1),
+v_max ``final_descent_speed_cap``, a_b ``final_descent_braking`` (the speed from which the
+weak braking can still stop at the point), v_g the ground speed, D the hull's axial drag
+at the air-relative speed v_g - u_wind (fed forward: C_D0 V^(2/3) q).
+
+Allocation. The rear engine, swivelled up, holds the pitch (the pendulum placed at
+``final_descent_pitch_frequency``, plus an integral of the pitch over 10 s for the trim:
+after the forward tank's drop the CG lies aft of the CV and the level ship needs the
+rear engine's lift). The side pair makes the rest of the force, F - F_rear: its swivel
+is commanded to the direction of that force or the opposite one (reversed thrust,
+lever < 0), whichever, within the swivel's range, leaves the smaller force error, and
+its lever is the least-squares fit of the force along the swivel's *actual* thrust line
+phi = mu + theta, the lift weighted 3 to 1 (LIFT_WEIGHT). The swivel moves at 5 deg/s; a
+lever computed for the commanded angle would, while the swivel slews, push the ship
+down with the reversed thrust meant for braking; and a swivel sent to the reversed
+direction nearest its range would brake with no lift at all (in calm air, with the
+position loop at 0.2 rad/s, that crashed the ship at 0.58 m/s).
+
+This is also why the along-track hold is weak: after the drop the level ship is
+W_h = 0.98 kN heavy and the rear engine carries 0.71 kN of it for the trim, so the
+side pair's thrust line holds about 0.27 kN of lift; tilted to its 120 deg limit it
+pushes back with 0.16 kN, while a lull of 2 m/s in 20 s pushes the ship forward with
+about (rho V + A11) du/dt = 1.1 kN (Froude-Krylov and added mass of the air).
+
+The sink reference (:func:`sink_reference`) times the touchdown. The ship follows the
+air's along-track motion, so it is not held over the point but caught as it passes:
+within ``final_descent_capture`` of the set distance it descends on the envelope
+v_env(h) = min(v_f, v_0 + k h) (h the lowest gear's height); off the point it descends on
+the envelope to ``final_descent_hover_height`` and waits there; from that height, while
+the ship closes on the point, the sink is h |v_g| / |x_E - x_target| (at most v_env), so
+the gear meets the ground as the ship reaches the point. After
+``final_descent_patience`` seconds in the descent: the envelope, wherever the ship is.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = ["DescentPlant", "DescentSettings", "TerminalDescent", "sink_reference"]
+
+#: integral time of the pitch hold's trim integral [s]
+PITCH_INTEGRAL_TIME = 10.0
+#: weight of the lift against the along-track force in the side pair's allocation
+LIFT_WEIGHT = 3.0
+#: ground speeds below this do not count as closing on the set distance [m/s]
+_CLOSING_SPEED = 0.05
+
+
+@dataclass(frozen=True)
+class DescentSettings:
+    """The terminal descent's settings (the ``final_descent_*`` keys of
+    ``msg_configs/synthesis.yaml``; SI units)."""
+
+    nominal_rate: float            # v_f, the envelope's cap [m/s]
+    touch_rate: float              # v_0, the envelope at the ground [m/s]
+    slope: float                   # k, the envelope's growth with gear height [1/s]
+    hover_height: float            # gear height at which it waits off the point [m]
+    capture: float                 # along-track radius of the envelope descent [m]
+    patience: float                # after this long in the descent, the envelope [s]
+    time_constant: float           # tau of the sink-rate loop [s]
+    position_frequency: float      # w of the along-track loop [rad/s]
+    capture_frequency: float       # ... within the capture radius (at least w) [rad/s]
+    speed_cap: float               # largest ground speed it commands [m/s]
+    braking: float                 # deceleration its speed command assumes [m/s^2]
+    pitch_gains: tuple[float, float]  # (k_theta [1/rad], k_q [s/rad]) of the rear lever
+
+
+@dataclass(frozen=True)
+class DescentPlant:
+    """What the law knows of the ship after the drop (SI, earth axes).
+
+    mass_x, mass_z: m + A11, m + A33 [kg]; heaviness: static heaviness times g [N];
+    pair_thrust, rear_thrust: full-lever static thrust of the side pair and of the rear
+    engine [N]; drag_area: C_D0 V^(2/3) [m^2]; air_density [kg/m^3]; target: the set
+    distance x_target [m]; swivel_range: the side pair's (min, max) [rad];
+    rear_up: the rear engine's swivel when it lifts [rad]; lever_range: (min, max) [1].
+    """
+
+    mass_x: float
+    mass_z: float
+    heaviness: float
+    pair_thrust: float
+    rear_thrust: float
+    drag_area: float
+    air_density: float
+    target: float
+    swivel_range: tuple[float, float]
+    rear_up: float
+    lever_range: tuple[float, float]
+
+
+def sink_reference(gear_height: float, along_track_error: float, ground_speed: float,
+                   elapsed: float, s: DescentSettings) -> float:
+    """The wanted sink rate v_ref [m/s, positive down] of the terminal descent.
+
+    gear_height: the lowest gear's height above the field [m]; along_track_error:
+    x_E - x_target [m]; ground_speed: dx_E/dt [m/s]; elapsed: time since the descent
+    began [s]. See the module docstring.
+    """
+    h = max(gear_height, 0.0)
+    envelope = min(s.nominal_rate, s.touch_rate + s.slope * h)
+    if elapsed >= s.patience or abs(along_track_error) <= s.capture:
+        return envelope
+    if along_track_error * ground_speed < 0.0 and abs(ground_speed) > _CLOSING_SPEED:
+        arrival = abs(along_track_error) / abs(ground_speed)  # [s] to the set distance
+        # down to the hover height at once, from there timed to meet the ground there
+        timed = h / arrival if h <= s.hover_height else envelope
+        return min(timed, envelope)
+    # moving away, or nearly still, off the point: down to the hover height and wait
+    return envelope if h > s.hover_height else 0.0
+
+
+class TerminalDescent:
+    """The terminal descent law (module docstring). Call :meth:`commands` once a
+    control cycle: it carries its integrals from call to call."""
+
+    def __init__(self, plant: DescentPlant, settings: DescentSettings) -> None:
+        self.plant = plant
+        self.settings = settings
+        self.start: float | None = None    # time of the first call [s]
+        self._last: float | None = None    # time of the last call [s]
+        self._sink_integral = 0.0          # [m]
+        self._pitch_integral = 0.0         # [rad s]
+        self.last_sink_reference = math.nan  # [m/s], for reports and tests
+
+    def _line_fit(self, phi: float, f_x: float, f_up: float) -> tuple[float, float]:
+        """The side lever whose thrust along the line phi (earth axes, from the forward
+        horizontal) best gives the force (f_x, f_up) [N], the lift weighted by
+        LIFT_WEIGHT, within the lever's range; and the weighted squared error [N^2]."""
+        p = self.plant
+        c, s_ = math.cos(phi), math.sin(phi)
+        w2 = LIFT_WEIGHT * LIFT_WEIGHT
+        lever = (f_x * c + w2 * f_up * s_) / (p.pair_thrust * (c * c + w2 * s_ * s_))
+        lever = min(max(lever, p.lever_range[0]), p.lever_range[1])
+        thrust = lever * p.pair_thrust
+        return lever, (f_x - thrust * c) ** 2 + w2 * (f_up - thrust * s_) ** 2
+
+    def commands(self, t: float, *, theta: float, q: float, x_e: float, side_swivel: float,
+                 climb_rate: float, ground_speed: float, gear_height: float,
+                 wind_u: float) -> dict[str, float]:
+        """Channel values at t (unclamped; the caller limits them to the actuators).
+
+        theta [rad] pitch, q [rad/s] pitch rate, x_e [m] along-track position,
+        side_swivel [rad] the side pair's actual swivel, climb_rate dh/dt [m/s],
+        ground_speed dx_E/dt [m/s], gear_height [m] the lowest gear's height, wind_u
+        [m/s] the along-track wind (earth axes; a head wind is negative). Returns
+        ``mu``, ``lever``, ``elevator``, ``rear_lever`` and ``rear_swivel``.
+        """
+        p, s = self.plant, self.settings
+        if self.start is None:
+            self.start = t
+        if self._last is not None:
+            dt = max(t - self._last, 0.0)
+            self._pitch_integral = min(max(self._pitch_integral + theta * dt, -2.0), 2.0)
+        err_x = x_e - p.target
+        v_ref = sink_reference(gear_height, err_x, ground_speed, t - self.start, s)
+        self.last_sink_reference = v_ref
+        err_v = v_ref + climb_rate  # > 0: sinking slower than wanted
+        if self._last is not None:
+            self._sink_integral = min(max(self._sink_integral + err_v * (t - self._last),
+                                          -20.0), 20.0)
+        self._last = t
+        tau = s.time_constant
+        f_up = p.heaviness - p.mass_z * (err_v + self._sink_integral / (4.0 * tau)) / tau
+        w = s.position_frequency
+        if abs(err_x) <= s.capture:
+            w = max(w, s.capture_frequency)
+        airspeed = ground_speed - wind_u  # along the track, air relative
+        drag = 0.5 * p.air_density * p.drag_area * airspeed * abs(airspeed)
+        # the PD written as a speed loop towards the set distance, the speed command
+        # limited so that the weak braking can still stop the ship there
+        v_lim = min(s.speed_cap, math.sqrt(2.0 * s.braking * abs(err_x)))
+        v_cmd = min(max(-0.5 * w * err_x, -v_lim), v_lim)
+        f_x = p.mass_x * 2.0 * w * (v_cmd - ground_speed) + drag
+        # the rear engine lifts to hold the pitch; its force is taken off the side's
+        k_th, k_q = s.pitch_gains
+        rear_lever = k_th * (theta + self._pitch_integral / PITCH_INTEGRAL_TIME) + k_q * q
+        rear_lift = rear_lever * p.rear_thrust * math.sin(p.rear_up + theta)
+        rear_push = rear_lever * p.rear_thrust * math.cos(p.rear_up + theta)
+        fx_side, fup_side = f_x - rear_push, f_up - rear_lift
+        lo, hi = p.swivel_range
+        # the swivel: the wanted direction or its opposite (reversed thrust), whichever,
+        # within the swivel's range, leaves the smaller force error (lift weighted)
+        mu = math.atan2(fup_side, fx_side) - theta
+        flip = mu + math.pi if mu < 0.0 else mu - math.pi
+        best = math.inf
+        for cand in (mu, flip):
+            cand = min(max(cand, lo), hi)
+            err = self._line_fit(cand + theta, fx_side, fup_side)[1]
+            if err < best:
+                best, mu_cmd = err, cand
+        # the lever for the swivel's actual angle
+        lever = self._line_fit(side_swivel + theta, fx_side, fup_side)[0]
+        return {"mu": mu_cmd, "lever": lever, "elevator": 0.0, "rear_lever": rear_lever,
+                "rear_swivel": p.rear_up}
