@@ -45,9 +45,9 @@ overrun_grace: {value: 10, unit: s,
                 note: "with final_descent_rate 0: after T without touchdown, the program's
                        final commands held this long before a new terminal phase is planned"}
 final_descent_rate: {value: 0.25, unit: m/s,
-                     note: "after T without touchdown: a vertical descent at this sink rate
-                            over the set distance (the program's final commands, held, flew 9
-                            of 50 light-turbulence landings up and away); 0: off"}
+                     note: "the final descent's largest sink rate (below final_descent_height
+                            or after T without touchdown; the program's final commands, held,
+                            flew 9 of 50 light-turbulence landings up and away); 0: off"}
 final_descent_time_constant: {value: 2, unit: s, note: "of its sink-rate loop"}
 final_descent_pitch_frequency: {value: 0.35, unit: rad/s,
                                 note: "its pitch hold on the rear engine: the pitch pendulum
@@ -65,6 +65,9 @@ final_descent_touch_rate: {value: 0.06, unit: m/s}
 final_descent_slope: {value: 0.04, unit: 1/s}
 final_descent_hover_height: {value: 1.5, unit: m,
                              note: "off the set distance it waits at this gear height"}
+final_descent_catch_rate: {value: 0.3, unit: m/s,
+                           note: "the largest sink of the drop from there, timed to meet
+                                  the ground as the ship passes the set distance"}
 final_descent_capture: {value: 4, unit: m}
 final_descent_patience: {value: 40, unit: s,
                          note: "then the envelope wherever the ship is (without it, 8 of 50

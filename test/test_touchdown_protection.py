@@ -32,7 +32,8 @@ def _state(**values: float) -> np.ndarray:
 
 
 def _settings(**changes: float) -> DescentSettings:
-    base = dict(nominal_rate=0.25, touch_rate=0.06, slope=0.04, hover_height=1.5, capture=4.0,
+    base = dict(nominal_rate=0.25, touch_rate=0.06, slope=0.04, hover_height=1.5, catch_rate=0.3,
+                capture=4.0,
                 patience=40.0, time_constant=2.0, position_frequency=0.125, capture_frequency=0.25,
                 speed_cap=1.0, braking=0.03, pitch_gains=(0.0, 0.0))
     base.update(changes)
@@ -54,7 +55,8 @@ def test_the_sink_reference_catches_the_set_distance_as_the_ship_passes() -> Non
     # from the hover height, closing: timed to meet the ground at the point
     assert sink_reference(1.0, -10.0, 1.0, 0.0, s) == pytest.approx(0.1)  # 10 s to go
     assert sink_reference(1.0, 10.0, -0.5, 0.0, s) == pytest.approx(0.05)
-    assert sink_reference(1.0, -6.0, 2.0, 0.0, s) == pytest.approx(env(1.0))  # at most
+    assert sink_reference(1.0, -6.0, 2.0, 0.0, s) == pytest.approx(0.3)  # the catch rate
+    assert sink_reference(1.0, -5.0, 1.0, 0.0, s) == pytest.approx(0.2)  # 5 s to go
     # out of patience: the envelope wherever the ship is
     assert sink_reference(1.0, 10.0, 0.5, 40.0, s) == pytest.approx(env(1.0))
 

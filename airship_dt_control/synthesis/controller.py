@@ -52,11 +52,14 @@ frozen and the horizon shrinks with it (a horizon that kept receding would keep
 deferring the descent: the ship would hover just above the ground); in the last
 ``terminal_hold`` seconds the problem degenerates, so the program is flown as
 it stands, without re-solving. The terminal condition asks for a small sink
-rate v_touchdown at zero gear height, so the program ends on the ground. A ship
-that a disturbance has left short of the ground at T_eff is brought down by the
-final descent (``final_descent_rate`` > 0): a slow vertical descent over the set
-distance with a thrust vector set afresh each cycle (the program's values at T are
-no trim to hold, see :meth:`DTLandingController.final_descent`).
+rate v_touchdown at zero gear height, so the program ends on the ground. The last
+metres are flown by the final descent (``final_descent_rate`` > 0,
+:mod:`airship_dt_control.synthesis.descent`), which takes over for good once the
+lowest gear is below ``final_descent_height`` (after the ballast drop), or at T_eff
+without a touchdown: a feedback law that sets the thrust vector afresh each cycle and
+times a slow descent to meet the ground as the ship passes the set distance (the
+program, a plan over the whole horizon, cannot reject the gusts of the last seconds;
+its values at T are no trim to hold).
 A failed solve keeps the last good program (its value now, within limits)
 and is flagged in the cycle report.
 """
@@ -152,8 +155,8 @@ class SynthesisConfig:
     terminal_hold: float = quantity("s", ge=0.0, le=60.0, default=3.0)
     #: after T_eff, the program's final commands held this long before a new plan [s]
     overrun_grace: float = quantity("s", ge=0.0, le=600.0, default=10.0)
-    #: after T_eff without touchdown, a slow vertical descent at this sink rate [m/s]
-    #: over the set distance (:meth:`DTLandingController.final_descent`); 0: the
+    #: the final descent's largest sink rate [m/s] (:meth:`DTLandingController.
+    #: final_descent`, below final_descent_height or after T_eff); 0: off, and the
     #: program's commands at T held for overrun_grace, then a new terminal phase
     final_descent_rate: float = quantity("m/s", ge=0.0, le=2.0, default=0.25)
     #: time constant of the final descent's sink-rate loop [s]
@@ -172,6 +175,9 @@ class SynthesisConfig:
     final_descent_slope: float = quantity("1/s", ge=0.0, le=10.0, default=0.04)
     #: off the set distance it waits at this gear height until the ship closes on it [m]
     final_descent_hover_height: float = quantity("m", ge=0.0, le=100.0, default=1.5)
+    #: from there, the largest sink of its drop timed to meet the ground at the set
+    #: distance [m/s]
+    final_descent_catch_rate: float = quantity("m/s", ge=0.0, le=2.0, default=0.3)
     #: within this of the set distance it descends on the envelope [m]
     final_descent_capture: float = quantity("m", ge=0.0, le=1000.0, default=4.0)
     #: after this long in the final descent it descends on the envelope wherever it is [s]
@@ -396,6 +402,7 @@ class DTLandingController:
         settings = DescentSettings(
             nominal_rate=cfg.final_descent_rate, touch_rate=cfg.final_descent_touch_rate,
             slope=cfg.final_descent_slope, hover_height=cfg.final_descent_hover_height,
+            catch_rate=cfg.final_descent_catch_rate,
             capture=cfg.final_descent_capture, patience=cfg.final_descent_patience,
             time_constant=cfg.final_descent_time_constant,
             position_frequency=cfg.final_descent_position_frequency,

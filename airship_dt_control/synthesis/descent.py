@@ -47,8 +47,9 @@ air's along-track motion, so it is not held over the point but caught as it pass
 within ``final_descent_capture`` of the set distance it descends on the envelope
 v_env(h) = min(v_f, v_0 + k h) (h the lowest gear's height); off the point it descends on
 the envelope to ``final_descent_hover_height`` and waits there; from that height, while
-the ship closes on the point, the sink is h |v_g| / |x_E - x_target| (at most v_env), so
-the gear meets the ground as the ship reaches the point. After
+the ship closes on the point, the sink is h |v_g| / |x_E - x_target| (at most
+``final_descent_catch_rate``, or v_env if larger), so the gear meets the ground as the
+ship reaches the point. After
 ``final_descent_patience`` seconds in the descent: the envelope, wherever the ship is.
 """
 
@@ -76,6 +77,7 @@ class DescentSettings:
     touch_rate: float              # v_0, the envelope at the ground [m/s]
     slope: float                   # k, the envelope's growth with gear height [1/s]
     hover_height: float            # gear height at which it waits off the point [m]
+    catch_rate: float              # largest sink of the timed drop from there [m/s]
     capture: float                 # along-track radius of the envelope descent [m]
     patience: float                # after this long in the descent, the envelope [s]
     time_constant: float           # tau of the sink-rate loop [s]
@@ -125,8 +127,9 @@ def sink_reference(gear_height: float, along_track_error: float, ground_speed: f
     if along_track_error * ground_speed < 0.0 and abs(ground_speed) > _CLOSING_SPEED:
         arrival = abs(along_track_error) / abs(ground_speed)  # [s] to the set distance
         # down to the hover height at once, from there timed to meet the ground there
-        timed = h / arrival if h <= s.hover_height else envelope
-        return min(timed, envelope)
+        if h > s.hover_height:
+            return envelope
+        return min(h / arrival, max(envelope, s.catch_rate))
     # moving away, or nearly still, off the point: down to the hover height and wait
     return envelope if h > s.hover_height else 0.0
 
