@@ -1,8 +1,9 @@
 """The terminal descent: the feedback law that flies the DT landing's last metres.
 
 The program of eqs. 10-13 is a whole-horizon plan re-solved from the current state;
-close to the ground it cannot reject the gusts of the last seconds (in light
-turbulence 29 of 50 landings met the ground before T, none of them at a sink below
+close to the ground it cannot reject the gusts of the last seconds (flown by the
+program to the ground, 29 of 50 light-turbulence landings met it before T, none of
+them at a sink below 0.5 m/s; handed to this law at 6 m, 48 of 50 touch down below
 0.5 m/s). Once the lowest gear is below ``final_descent_height`` (after the ballast
 drop, when one is planned), or at T_eff without a touchdown, the controller hands the
 ship to this law for good (:class:`TerminalDescent`, a terminal phase in the sense of
@@ -40,7 +41,10 @@ This is also why the along-track hold is weak: after the drop the level ship is
 W_h = 0.98 kN heavy and the rear engine carries 0.71 kN of it for the trim, so the
 side pair's thrust line holds about 0.27 kN of lift; tilted to its 120 deg limit it
 pushes back with 0.16 kN, while a lull of 2 m/s in 20 s pushes the ship forward with
-about (rho V + A11) du/dt = 1.1 kN (Froude-Krylov and added mass of the air).
+about (rho V + A11) du/dt = 1.1 kN (Froude-Krylov and added mass of the air). In light
+turbulence the program hands the ship over 2-40 m short of the set distance at up to
+2.9 m/s (it has traded height for braking); most such ships overshoot and wait out the
+patience, so the along-track error at touchdown is mostly the drift of that wait.
 
 The sink reference (:func:`sink_reference`) times the touchdown. The ship follows the
 air's along-track motion, so it is not held over the point but caught as it passes:
