@@ -69,9 +69,10 @@ final_descent_catch_rate: {value: 0.3, unit: m/s,
                            note: "the largest sink of the drop from there, timed to meet
                                   the ground as the ship passes the set distance"}
 final_descent_capture: {value: 4, unit: m}
-final_descent_patience: {value: 40, unit: s,
+final_descent_patience: {value: 120, unit: s,
                          note: "then the envelope wherever the ship is (without it, 8 of 50
-                                light landings hovered on to the time limit)"}
+                                light landings hovered on to the time limit). Light seeds
+                                0-23: 40 s 8 within 5 m, 80 s 10, 120 s 11"}
 final_descent_position_frequency: {value: 0.125, unit: rad/s,
                                    note: "along-track loop, damping 1; 0.25 limit-cycles
                                           with the rate-limited swivel in calm air"}

@@ -181,7 +181,7 @@ class SynthesisConfig:
     #: within this of the set distance it descends on the envelope [m]
     final_descent_capture: float = quantity("m", ge=0.0, le=1000.0, default=4.0)
     #: after this long in the final descent it descends on the envelope wherever it is [s]
-    final_descent_patience: float = quantity("s", ge=0.0, le=3600.0, default=40.0)
+    final_descent_patience: float = quantity("s", ge=0.0, le=3600.0, default=120.0)
     #: closed-loop frequency of its along-track position loop (damping 1) [rad/s]
     final_descent_position_frequency: float = quantity("rad/s", gt=0.0, le=5.0,
                                                        default=0.125)
