@@ -55,8 +55,9 @@ final_descent_pitch_frequency: {value: 0.35, unit: rad/s,
 final_descent_pitch_damping: {value: 0.9, unit: "1"}
 # the final descent takes over for good once the lowest gear is below this height (after
 # the ballast drop): in light turbulence the program alone met the ground before T in 29
-# of 50 landings, none below 0.5 m/s; handed over at 6 m, 46 of 50 touched down below
-# 0.5 m/s (3 m: 35 of 46; 10 m: 5 runs without touchdown)
+# of 50 landings, none below 0.5 m/s; handed over at 6 m, 49 of 50 touch down below
+# 0.5 m/s with the settings below (an earlier law: 3 m 35 of 46, 10 m 5 runs without
+# touchdown)
 final_descent_height: {value: 6, unit: m, note: "0: the final descent only after T"}
 # its sink reference (airship_dt_control.synthesis.descent.sink_reference): the envelope
 # min(final_descent_rate, touch_rate + slope x gear height) within the capture radius of the
