@@ -345,12 +345,6 @@ class DTLandingController:
                     self._drop_altitude = bd.altitude
                     self._params_after = self._plan_parameters(after, bd.altitude)
                 final = after
-        #: the final descent's (and sink guard's) inertias m + A11, m + A33 [kg] after the
-        #: drop and the side pair's full-lever static thrust [N]
-        added = added_masses(self.vehicle.hull)
-        self._descent_inertia = (final.mass + added.a11, final.mass + added.a33)
-        self._final_props = final
-        self._pair_thrust = 2.0 * float(self.vehicle.propulsion.max_thrust_per_engine.y[0])
         self._drop_planned = bd is not None
         self._dropped = False
         self._ignore_drop = False  # True while a cold start solves without the drop
@@ -379,21 +373,24 @@ class DTLandingController:
                         "lever": (lim.lever_min, lim.lever_max),
                         "rear_lever": (lim.lever_min, lim.lever_max),
                         "elevator": (-lim.elevator, lim.elevator)}
-        self.descent = self._make_descent()
+        #: the final descent's law; its plant (masses after the drop, the side pair's
+        #: thrust) is also the sink guard's
+        self.descent = self._make_descent(final)
         #: the time the final descent took over before T_eff (the gear below
         #: ``final_descent_height``) [s]; None while the program flies
         self._descent_from: float | None = None
 
     # -- the parts of one cycle ---------------------------------------------------------
-    def _make_descent(self) -> TerminalDescent:
-        """The final descent's law for the touchdown mass properties (after a drop)."""
-        cfg, veh, final = self.config, self.vehicle, self._final_props
-        prop = veh.propulsion
+    def _make_descent(self, final: MassProperties) -> TerminalDescent:
+        """The final descent's law for the touchdown mass properties ``final`` (after a
+        drop): inertias m + A11, m + A33, full-lever static thrusts."""
+        cfg, veh = self.config, self.vehicle
+        static_thrust = float(veh.propulsion.max_thrust_per_engine.y[0])
+        added = added_masses(veh.hull)
         plant = DescentPlant(
-            mass_x=self._descent_inertia[0], mass_z=self._descent_inertia[1],
+            mass_x=final.mass + added.a11, mass_z=final.mass + added.a33,
             heaviness=final.static_heaviness * STANDARD_GRAVITY,
-            pair_thrust=self._pair_thrust,
-            rear_thrust=float(prop.max_thrust_per_engine.y[0]),
+            pair_thrust=2.0 * static_thrust, rear_thrust=static_thrust,
             drag_area=veh.hull.axial_drag_coefficient * veh.hull.envelope_volume ** (2 / 3),
             air_density=float(isa_density(0.0)),
             target=self.scenario.landing.target_distance,
@@ -448,9 +445,10 @@ class DTLandingController:
         return self.landing_time(t) - t < self.config.terminal_hold
 
     def phase(self, t: float) -> str:
-        """What flies the ship at t without a solve: ``FINAL_DESCENT`` (after T_eff,
-        :meth:`final_descent`), ``TERMINAL_HOLD`` (the last ``terminal_hold`` seconds,
-        the program as it stands) or ``PROGRAM`` (the current program between solves)."""
+        """What flies the ship at t without a solve: ``FINAL_DESCENT``
+        (:meth:`in_final_descent`, :meth:`final_descent`), ``TERMINAL_HOLD`` (the last
+        ``terminal_hold`` seconds, the program as it stands) or ``PROGRAM`` (the current
+        program between solves)."""
         if self.in_final_descent(t):
             return "FINAL_DESCENT"
         return "TERMINAL_HOLD" if self.in_hold(t) else "PROGRAM"
@@ -895,8 +893,8 @@ class DTLandingController:
     def program_commands(self, t: float, state: Any = None) -> dict[str, float]:
         """The current program's commands at t, without re-solving; with the state, the
         rear lever's pitch stabiliser (k_theta theta + k_q q) is added as in the plan and
-        the sink-rate envelope's lever (:meth:`sink_guard`); after T_eff they are the
-        final descent's (:meth:`final_descent`)."""
+        the sink-rate envelope's lever (:meth:`sink_guard`); once the final descent flies
+        the ship (:meth:`in_final_descent`) they are its commands (:meth:`final_descent`)."""
         a = self.a if self.a is not None else np.zeros(self.config.layout.size)
         t_eff = self.landing_time(t)
         if state is not None and self.in_final_descent(t):
@@ -946,9 +944,10 @@ class DTLandingController:
         excess = sink - cfg.flare_sink_rate - cfg.flare_rate * h_gear
         if excess <= 0.0:
             return 0.0
-        force = self._descent_inertia[1] * excess / cfg.flare_time_constant
+        plant = self.descent.plant
+        force = plant.mass_z * excess / cfg.flare_time_constant
         tilt = math.sin(float(x[_MU_SIDE]) + float(x[_THETA]))
-        return force / (self._pair_thrust * max(tilt, _GUARD_MIN_TILT))
+        return force / (plant.pair_thrust * max(tilt, _GUARD_MIN_TILT))
 
     def _clamped(self, vals: dict[str, float]) -> dict[str, float]:
         """Commands from channel values, each within its actuator range."""

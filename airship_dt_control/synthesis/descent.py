@@ -172,22 +172,20 @@ class TerminalDescent:
         side_swivel [rad] the side pair's actual swivel, climb_rate dh/dt [m/s],
         ground_speed dx_E/dt [m/s], gear_height [m] the lowest gear's height, wind_u
         [m/s] the along-track wind (earth axes; a head wind is negative). Returns
-        ``mu``, ``lever``, ``elevator``, ``rear_lever`` and ``rear_swivel``.
+        ``mu``, ``lever``, ``elevator`` and ``rear_lever`` (the rear engine at
+        ``plant.rear_up``).
         """
         p, s = self.plant, self.settings
         if self.start is None:
             self.start = t
-        if self._last is not None:
-            dt = max(t - self._last, 0.0)
-            self._pitch_integral = min(max(self._pitch_integral + theta * dt, -2.0), 2.0)
+        dt = 0.0 if self._last is None else max(t - self._last, 0.0)
+        self._last = t
         err_x = x_e - p.target
         v_ref = sink_reference(gear_height, err_x, ground_speed, t - self.start, s)
         self.last_sink_reference = v_ref
         err_v = v_ref + climb_rate  # > 0: sinking slower than wanted
-        if self._last is not None:
-            self._sink_integral = min(max(self._sink_integral + err_v * (t - self._last),
-                                          -20.0), 20.0)
-        self._last = t
+        self._sink_integral = min(max(self._sink_integral + err_v * dt, -20.0), 20.0)
+        self._pitch_integral = min(max(self._pitch_integral + theta * dt, -2.0), 2.0)
         tau = s.time_constant
         f_up = p.heaviness - p.mass_z * (err_v + self._sink_integral / (4.0 * tau)) / tau
         w = s.position_frequency
@@ -219,5 +217,4 @@ class TerminalDescent:
                 best, mu_cmd = err, cand
         # the lever for the swivel's actual angle
         lever = self._line_fit(side_swivel + theta, fx_side, fup_side)[0]
-        return {"mu": mu_cmd, "lever": lever, "elevator": 0.0, "rear_lever": rear_lever,
-                "rear_swivel": p.rear_up}
+        return {"mu": mu_cmd, "lever": lever, "elevator": 0.0, "rear_lever": rear_lever}
