@@ -57,7 +57,7 @@ from airship_sim.ros.common import (
 from airship_sim.ros.simulator_node import resolve_scenario
 from airship_sim.scenario import Scenario, load_scenario
 
-from .controllers import ControllerAdapter, build_controller, control_info
+from .controllers import ControllerAdapter, build_controller, control_info, mode_level
 
 NODE_NAME = "controller"
 
@@ -270,9 +270,8 @@ class ControllerNode(Node):
                                   "controller": self.kind, "held_commands": self.held,
                                   "ballast_dropped": self.dropped, **res.values}
         values.setdefault("mode", res.mode)
-        if level == m.OK and res.mode not in ("OK", "SOLVED", "TRACKING", "PROGRAM",
-                                              "TERMINAL_HOLD"):
-            level = m.WARN
+        if level == m.OK:
+            level = mode_level(res.mode)
         self._diagnose(ns, level, text, values)
         if res.path is not None:
             self.pub_path.publish(m.path_from_points(ns, res.path))

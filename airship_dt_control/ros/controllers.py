@@ -29,15 +29,22 @@ from typing import Any
 
 import numpy as np
 
-from airship_sim.ros.messages import COMMAND_NAMES, ActuatorCommand
+from airship_sim.ros.messages import COMMAND_NAMES, OK, WARN, ActuatorCommand
 from airship_sim.scenario import Scenario
 from airship_sim.simulation import ControlInfo
 from airship_sim.vehicle import MassProperties, drop_tank
 
 __all__ = ["ControllerAdapter", "CycleResult", "build_controller", "command_from_result",
-           "control_info"]
+           "control_info", "mode_level"]
 
 KINDS = ("dt", "baseline")
+
+#: the cycle modes of a landing that goes as designed: the DT controller's solved,
+#: tracking, program, terminal-hold and final-descent cycles and the baseline's phases
+#: (every nominal landing ends in ``FINAL_DESCENT``). Any other mode (``NOT_CONVERGED``,
+#: ``HOLD``, ``FORCED_FAILURE`` or one this list does not know) is worth a warning.
+NOMINAL_MODES = frozenset({"OK", "SOLVED", "TRACKING", "PROGRAM", "TERMINAL_HOLD",
+                           "FINAL_DESCENT", "APPROACH", "HOVER"})
 
 
 def build_controller(kind: str, scenario: Scenario) -> Any:
@@ -72,6 +79,12 @@ def build_controller(kind: str, scenario: Scenario) -> Any:
             raise ValueError(f"controller {kind!r}: {exc}") from None
         return factory(scenario)
     raise ValueError(f"controller {kind!r}: expected dt, baseline or package.module:factory")
+
+
+def mode_level(mode: str) -> int:
+    """The diagnostic level (:data:`airship_sim.ros.messages.OK` or ``WARN``) of a
+    cycle's mode: OK for the :data:`NOMINAL_MODES`, WARN for any other."""
+    return OK if mode in NOMINAL_MODES else WARN
 
 
 def control_info(scenario: Scenario, t: float, tick: int, ballast_dropped: bool,
