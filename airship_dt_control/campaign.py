@@ -34,7 +34,8 @@ import math
 import os
 import sys
 import time
-from collections.abc import Sequence
+from collections import Counter
+from collections.abc import Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
@@ -79,6 +80,9 @@ class CampaignConfig:
     gust_penetration: str | None = None
 
 
+#: the mode of the cycles that the final descent flies (both controllers' reports)
+FINAL_DESCENT = "FINAL_DESCENT"
+
 @dataclass
 class RunResult:
     """One landing of the campaign (SI, pitch in rad; NaN where there is no touchdown)."""
@@ -98,6 +102,8 @@ class RunResult:
     cycles: int = 0
     solve_ms_p50: float = math.nan
     solve_ms_p99: float = math.nan
+    final_descent_time: float = math.nan
+    final_descent_end: str = ""
     wall_time: float = math.nan
     error: str = ""
 
@@ -136,15 +142,21 @@ def run_one(kind: str, scenario_path: str, seed: int, turbulence: str,
     except Exception as exc:  # a failed run is a result of the campaign, not its end
         return RunResult(kind, seed, "error", False, wall_time=time.perf_counter() - t0,
                          error=f"{type(exc).__name__}: {exc}")
-    ms = np.array([float(getattr(r, "solve_ms", math.nan)) for r in getattr(ctl, "reports",
-                                                                          [])])
+    reports = list(getattr(ctl, "reports", []))
+    descent = [r for r in reports if getattr(r, "mode", "") == FINAL_DESCENT]
+    ms = np.array([float(getattr(r, "solve_ms", math.nan)) for r in reports
+                   if getattr(r, "mode", "") != FINAL_DESCENT])
     ms = ms[np.isfinite(ms)]
     p50 = float(np.percentile(ms, 50)) if ms.size else math.nan
     p99 = float(np.percentile(ms, 99)) if ms.size else math.nan
     td = res.touchdown
+    end = float(td.time) if td is not None else float(res.t[-1])
     base = RunResult(kind, seed, res.outcome, td is not None,
                      limits_hit=tuple(sorted(res.limits_hit)), cycles=int(ms.size),
-                     solve_ms_p50=p50, solve_ms_p99=p99, wall_time=time.perf_counter() - t0)
+                     solve_ms_p50=p50, solve_ms_p99=p99,
+                     final_descent_time=end - descent[0].time if descent else math.nan,
+                     final_descent_end=_descent_case(descent[-1]) if descent else "",
+                     wall_time=time.perf_counter() - t0)
     if td is None:
         return base
     return dataclasses.replace(
@@ -152,6 +164,13 @@ def run_one(kind: str, scenario_path: str, seed: int, turbulence: str,
         along_track_error=float(td.along_track_error), ground_speed=float(td.ground_speed),
         pitch=float(td.pitch), within_limits=bool(td.within_limits),
         violations=tuple(td.violations))
+
+
+def _descent_case(report: Any) -> str:
+    """The final descent's case in its report's message (the DT controller's
+    ``"capture: sink reference ..."``), or ``"final_descent"`` when it names none."""
+    case = str(getattr(report, "message", "")).split(":")[0].strip()
+    return case or "final_descent"
 
 
 def _run_task(task: tuple[str, str, int, str, str, str | None]) -> RunResult:
@@ -198,7 +217,8 @@ STAT_COLUMNS: tuple[tuple[str, str], ...] = (
     ("ground_speed_abs_mean", "m/s"), ("ground_speed_abs_max", "m/s"),
     ("pitch_abs_mean", "deg"), ("pitch_abs_max", "deg"),
     ("frac_within_limits", "1"), ("runs_limits_hit", ""), ("limits_hit", ""),
-    ("touchdown_time_mean", "s"), ("solve_ms_p50", "ms"), ("solve_ms_p99", "ms"),
+    ("touchdown_time_mean", "s"), ("final_descent_time_mean", "s"),
+    ("final_descent_ends", ""), ("solve_ms_p50", "ms"), ("solve_ms_p99", "ms"),
 )
 
 
@@ -211,6 +231,13 @@ def _stat(values: Sequence[float], how: str) -> float:
     if how == "max":
         return float(np.max(v))
     return float(np.percentile(v, 95))
+
+
+def _counts(names: Iterable[str]) -> str:
+    """``"a 3 b 1"``: how often each non-empty name occurs, most frequent first;
+    ``"-"`` when there is none."""
+    tally = Counter(n for n in names if n)
+    return " ".join(f"{n} {c}" for n, c in tally.most_common()) if tally else "-"
 
 
 def _by_controller(results: Sequence[RunResult]) -> dict[str, list[RunResult]]:
@@ -228,7 +255,11 @@ def statistics(results: Sequence[RunResult], max_sink: float,
     |along-track error| [m] mean/p95/max and the fraction of n within ``max_along``;
     |ground speed| [m/s] mean/max; |pitch| [deg] mean/max; fraction within all touchdown
     limits; number of runs that hit an actuator limit and the union of their names;
-    mean touchdown time [s]; per-cycle solve time p50/p99 [ms] over the runs' p50/p99."""
+    mean touchdown time [s]; the final descent's mean duration [s] (to the touchdown)
+    and how often each case of its sink reference flew the last cycle (``capture``,
+    ``catch``, ``patience``, ...: :data:`airship_dt_control.synthesis.descent.BRANCHES`);
+    per-cycle solve time p50/p99 [ms] over the runs' p50/p99 (the cycles before the
+    final descent, which solves nothing)."""
     rows: list[dict[str, Any]] = []
     for k, rs in _by_controller(results).items():
         td = [r for r in rs if r.touchdown]
@@ -252,6 +283,8 @@ def statistics(results: Sequence[RunResult], max_sink: float,
             "runs_limits_hit": sum(1 for r in rs if r.limits_hit),
             "limits_hit": " ".join(names) if names else "-",
             "touchdown_time_mean": _stat([r.time for r in td], "mean"),
+            "final_descent_time_mean": _stat([r.final_descent_time for r in td], "mean"),
+            "final_descent_ends": _counts(r.final_descent_end for r in td),
             "solve_ms_p50": _stat([r.solve_ms_p50 for r in rs], "mean"),
             "solve_ms_p99": _stat([r.solve_ms_p99 for r in rs], "max"),
         })

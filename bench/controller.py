@@ -22,7 +22,9 @@ def bench_controller() -> dict[str, float]:
     t0 = time.perf_counter()
     res = simulate(sc, ctl)
     wall = time.perf_counter() - t0
-    reps = ctl.reports[1:]  # the first, cold cycle is reported apart
+    # the solves: the first, cold cycle is reported apart; the final descent's cycles
+    # (the last metres, flown by feedback) solve nothing
+    reps = [r for r in ctl.reports[1:] if r.mode != "FINAL_DESCENT"]
     ms = np.array([r.solve_ms for r in reps])
     # one Jacobian in propagations: a late cycle's evaluation with and without duals
     rep = next(r for r in ctl.reports if r.time >= 100.0 and r.mode != "HOLD")

@@ -59,6 +59,11 @@ final_descent_pitch_damping: {value: 0.9, unit: "1"}
 # 0.5 m/s with the settings below (an earlier law: 3 m 35 of 46, 10 m 5 runs without
 # touchdown)
 final_descent_height: {value: 6, unit: m, note: "0: the final descent only after T"}
+final_descent_pitch_guard: {value: 8, unit: deg,
+                            note: "in the terminal phase a pitch beyond this hands the ship
+                                   to the final descent at any height (0: off). Light
+                                   turbulence, 50 seeds: sink <= 0.5 49 -> 50, within 5 m
+                                   22 -> 24, within all limits 15 -> 18"}
 # its sink reference (airship_dt_control.synthesis.descent.sink_reference): the envelope
 # min(final_descent_rate, touch_rate + slope x gear height) within the capture radius of the
 # set distance, elsewhere timed so that the gear meets the ground as the ship reaches it

@@ -64,20 +64,27 @@ def test_gust_penetration_replaces_the_scenarios() -> None:
 
 def test_statistics_of_hand_made_results() -> None:
     rs = [RunResult("b", 0, "touchdown", True, sink_rate=0.2, along_track_error=-1.0,
-                    ground_speed=0.1, pitch=math.radians(1.0), within_limits=True),
+                    ground_speed=0.1, pitch=math.radians(1.0), within_limits=True,
+                    final_descent_time=30.0, final_descent_end="capture"),
           RunResult("b", 1, "touchdown", True, sink_rate=0.8, along_track_error=7.0,
                     ground_speed=-0.3, pitch=math.radians(-2.0), within_limits=False,
-                    limits_hit=("thrust_at_limit",)),
-          RunResult("b", 2, "time_limit", False)]
+                    limits_hit=("thrust_at_limit",), final_descent_time=50.0,
+                    final_descent_end="patience"),
+          RunResult("b", 3, "touchdown", True, sink_rate=0.1, along_track_error=0.0,
+                    within_limits=True, final_descent_end="capture"),
+          RunResult("b", 2, "time_limit", False, final_descent_end="wait")]
     (row,) = statistics(rs, 0.5, 5.0)
-    assert (row["n"], row["failures"], row["touchdowns"]) == (3, 1, 2)
-    assert row["sink_mean"] == pytest.approx(0.5) and row["sink_max"] == pytest.approx(0.8)
-    assert row["frac_sink_ok"] == pytest.approx(1 / 3)
-    assert row["along_abs_mean"] == pytest.approx(4.0)
-    assert row["frac_along_ok"] == pytest.approx(1 / 3)
+    assert (row["n"], row["failures"], row["touchdowns"]) == (4, 1, 3)
+    assert row["sink_mean"] == pytest.approx(1.1 / 3) and row["sink_max"] == pytest.approx(0.8)
+    assert row["frac_sink_ok"] == pytest.approx(2 / 4)
+    assert row["along_abs_mean"] == pytest.approx(8.0 / 3)
+    assert row["frac_along_ok"] == pytest.approx(2 / 4)
     assert row["pitch_abs_max"] == pytest.approx(2.0)
     assert row["runs_limits_hit"] == 1 and row["limits_hit"] == "thrust_at_limit"
-    assert row["frac_within_limits"] == pytest.approx(1 / 3)
+    assert row["frac_within_limits"] == pytest.approx(2 / 4)
+    # the final descent over the touchdowns: mean of the known durations, the endings
+    assert row["final_descent_time_mean"] == pytest.approx(40.0)
+    assert row["final_descent_ends"] == "capture 2 patience 1"
 
 
 def test_small_baseline_campaign_writes_table_and_plot(tmp_path: Path,

@@ -54,8 +54,18 @@ def test_commands_stay_within_the_actuator_limits(landing, scenario):
 
 
 def test_every_cycle_reports_its_solve(landing):
-    ctl, _ = landing
-    reps = ctl.reports
+    from airship_dt_control.synthesis.descent import BRANCHES
+
+    ctl, res = landing
+    # the last metres are the final descent's: a report each cycle, no solve
+    first = next(i for i, r in enumerate(ctl.reports) if r.mode == "FINAL_DESCENT")
+    descent, reps = ctl.reports[first:], ctl.reports[:first]
+    assert all(r.mode == "FINAL_DESCENT" and r.iterations == 0 and r.evaluations == 0
+               and r.message.split(":")[0] in BRANCHES for r in descent)
+    assert descent[0].time == pytest.approx(ctl._descent_from)
+    steps = np.diff([r.time for r in descent])
+    assert np.allclose(steps, 1.0 / ctl.scenario.control_rate_hz)
+    assert res.touchdown.time - descent[-1].time <= 1.0 / ctl.scenario.control_rate_hz
     assert reps and all(r.solve_ms > 0.0 for r in reps)
     assert {r.mode for r in reps} <= {"SOLVED", "TRACKING", "NOT_CONVERGED", "HOLD"}
     # the cold first cycle iterates onto S(A) = 0 (its optimality is reported, not

@@ -164,6 +164,29 @@ def test_below_the_handover_height_the_final_descent_flies_for_good() -> None:
     assert ctl.check_descent_height(100.1, low)
 
 
+def test_a_pitch_slam_in_the_terminal_phase_hands_over_at_any_height() -> None:
+    gear_z = max(z for _, z in SC.vehicle.landing_gear.points)
+    guard = math.radians(8.0)
+    cfg = dataclasses.replace(CFG, final_descent_pitch_guard=guard)
+    t_land = SC.landing.landing_time
+    high = dict(x_e=990.0, z_e=-(gear_z + 14.0))
+    slam = _state(theta=-(guard + 0.01), **high)
+    level = _state(theta=guard - 0.01, **high)
+    ctl = DTLandingController(SC, cfg)
+    ctl.a = np.zeros(ctl.config.layout.size)
+    # before the terminal phase the program may pitch the ship as it plans
+    assert not ctl.check_descent_height(t_land - 30.0, slam)
+    ctl.landing_time(t_land - ctl.config.terminal_floor)  # T_eff frozen
+    assert not ctl.check_descent_height(t_land - 10.0, level)
+    assert ctl.check_descent_height(t_land - 9.9, slam)
+    assert ctl.check_descent_height(t_land - 9.8, level)  # for good
+    assert ctl.phase(t_land - 9.8) == "FINAL_DESCENT"
+    off = DTLandingController(SC, dataclasses.replace(CFG, final_descent_pitch_guard=0.0))
+    off.a = np.zeros(off.config.layout.size)
+    off.landing_time(t_land - off.config.terminal_floor)
+    assert not off.check_descent_height(t_land - 9.9, slam)
+
+
 def test_the_sink_guard_acts_beyond_the_envelope_only() -> None:
     ctl = DTLandingController(SC, CFG)
     props = MassProperties.from_config(SC.vehicle).with_heaviness(

@@ -55,8 +55,10 @@ it stands, without re-solving. The terminal condition asks for a small sink
 rate v_touchdown at zero gear height, so the program ends on the ground. The last
 metres are flown by the final descent (``final_descent_rate`` > 0,
 :mod:`airship_dt_control.synthesis.descent`), which takes over for good once the
-lowest gear is below ``final_descent_height`` (after the ballast drop), or at T_eff
-without a touchdown: a feedback law that sets the thrust vector afresh each cycle and
+lowest gear is below ``final_descent_height`` (after the ballast drop), when the
+terminal phase's plan pitches the ship beyond ``final_descent_pitch_guard`` (the last
+seconds' plan slams the attitude to bring down a ship still high), or at T_eff without
+a touchdown: a feedback law that sets the thrust vector afresh each cycle and
 times a slow descent to meet the ground as the ship passes the set distance (the
 program, a plan over the whole horizon, cannot reject the gusts of the last seconds;
 its values at T are no trim to hold).
@@ -169,6 +171,10 @@ class SynthesisConfig:
     #: planned) the final descent takes over from the program for good [m] (0: only
     #: after T_eff)
     final_descent_height: float = quantity("m", ge=0.0, le=100.0, default=6.0)
+    #: in the terminal phase (T_eff frozen), a pitch beyond this hands the ship to the
+    #: final descent at once, whatever its height [rad] (0: off)
+    final_descent_pitch_guard: float = quantity("rad", ge=0.0, le=math.pi / 2.0,
+                                                default=math.radians(8.0))
     #: the final descent's sink envelope min(final_descent_rate, touch rate + slope *
     #: gear height) [m/s, 1/s] (:func:`~airship_dt_control.synthesis.descent.sink_reference`)
     final_descent_touch_rate: float = quantity("m/s", gt=0.0, le=2.0, default=0.06)
@@ -463,16 +469,24 @@ class DTLandingController:
             or t > self.landing_time(t)
 
     def check_descent_height(self, t: float, state: Any) -> bool:
-        """Hand the ship to the final descent for good when its lowest gear is below
-        ``final_descent_height`` (after the ballast drop, when one is planned: the
-        descent's law is written for the touchdown's mass properties). True when the
-        final descent flies the ship at t."""
+        """Hand the ship to the final descent for good (after the ballast drop, when one
+        is planned: the descent's law is written for the touchdown's mass properties)
+        when its lowest gear is below ``final_descent_height``, or, in the terminal phase
+        (T_eff frozen), when its pitch is beyond ``final_descent_pitch_guard``: over the
+        last seconds of a vanishing horizon a ship still high above the ground is brought
+        down by a plan that slams the attitude (light turbulence, seed 19: -19.6 deg and
+        0.91 m/s at the touchdown, 3 s after the handover at 6 m). True when the final
+        descent flies the ship at t."""
         cfg = self.config
-        if (self._descent_from is None and cfg.final_descent_rate > 0.0
-                and cfg.final_descent_height > 0.0
-                and (self._dropped or not self._drop_planned)
-                and self.problem.gear_height(np.asarray(state, dtype=float))[0]
-                < cfg.final_descent_height):
+        if (self._descent_from is not None or cfg.final_descent_rate <= 0.0
+                or not (self._dropped or not self._drop_planned)):
+            return self.in_final_descent(t)
+        x = np.asarray(state, dtype=float)
+        low = (cfg.final_descent_height > 0.0
+               and self.problem.gear_height(x)[0] < cfg.final_descent_height)
+        slam = (cfg.final_descent_pitch_guard > 0.0 and self._t_term is not None
+                and abs(float(x[_THETA])) > cfg.final_descent_pitch_guard)
+        if low or slam:
             self._descent_from = float(t)
         return self.in_final_descent(t)
 
@@ -864,6 +878,24 @@ class DTLandingController:
         self.a = a if self.a is None or mode != "HOLD" else self.a
         return self.program_commands(t, x) if np.all(np.isfinite(a)) else self._hold()
 
+    def _descent_cycle(self, t: float, x: FloatArray) -> dict[str, float]:
+        """One cycle of the final descent (:meth:`final_descent`), reported like a solve:
+        mode ``FINAL_DESCENT``, no iterations, the law's wall time as ``solve_ms``, the
+        sink reference's case and value in the message."""
+        t0 = time.perf_counter()
+        out = self.final_descent(t, x)
+        law = self.descent
+        t_eff = self.landing_time(t)
+        report = CycleReport(time=t, mode="FINAL_DESCENT", iterations=0,
+                             solve_ms=(time.perf_counter() - t0) * 1e3,
+                             constraint_norm=math.nan, optimality_norm=math.nan,
+                             time_to_go=t_eff - t, landing_time=t_eff, cost=math.nan,
+                             evaluations=0, message=f"{law.last_branch}: sink reference "
+                             f"{law.last_sink_reference:.3f} m/s")
+        self.last_report = report
+        self.reports.append(report)
+        return out
+
     def _hold(self) -> dict[str, float]:
         lo = {"mu_side_cmd": self._limits["mu"][0], "lever_side_cmd": 0.0, "elevator": 0.0}
         return {**lo, "mu_rear_cmd": self._rear_down, "lever_rear_cmd": 0.0}
@@ -880,7 +912,9 @@ class DTLandingController:
         descending = self.a is not None and self.check_descent_height(t, x)
         due = self.a is None or (not descending and not self.in_hold(t) and (
             self.config.resolve_period <= 0.0 or t >= self._next_solve - 1e-9))
-        if due:
+        if descending:
+            out = self._descent_cycle(t, x)
+        elif due:
             self.measure_wind(t, info)
             out = self.commands(t, x)
             self._next_solve = t + self.config.resolve_period

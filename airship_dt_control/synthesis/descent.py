@@ -62,7 +62,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["DescentPlant", "DescentSettings", "TerminalDescent", "sink_reference"]
+__all__ = ["BRANCHES", "DescentPlant", "DescentSettings", "TerminalDescent", "sink_branch",
+           "sink_reference"]
 
 #: integral time of the pitch hold's trim integral [s]
 PITCH_INTEGRAL_TIME = 10.0
@@ -70,6 +71,8 @@ PITCH_INTEGRAL_TIME = 10.0
 LIFT_WEIGHT = 3.0
 #: ground speeds below this do not count as closing on the set distance [m/s]
 _CLOSING_SPEED = 0.05
+#: the cases of the sink reference (:func:`sink_branch`)
+BRANCHES = ("patience", "capture", "closing", "catch", "descend", "wait")
 
 
 @dataclass(frozen=True)
@@ -122,20 +125,32 @@ def sink_reference(gear_height: float, along_track_error: float, ground_speed: f
 
     gear_height: the lowest gear's height above the field [m]; along_track_error:
     x_E - x_target [m]; ground_speed: dx_E/dt [m/s]; elapsed: time since the descent
-    began [s]. See the module docstring.
+    began [s]. See the module docstring and :func:`sink_branch`.
     """
+    return sink_branch(gear_height, along_track_error, ground_speed, elapsed, s)[0]
+
+
+def sink_branch(gear_height: float, along_track_error: float, ground_speed: float,
+                elapsed: float, s: DescentSettings) -> tuple[float, str]:
+    """:func:`sink_reference` [m/s] and the case that gave it, one of :data:`BRANCHES`:
+    ``patience`` (the envelope, the wait over), ``capture`` (the envelope within the
+    capture radius), ``closing`` (the envelope down to the hover height, closing on the
+    point), ``catch`` (the timed drop from there), ``descend`` (the envelope down to the
+    hover height, off the point) and ``wait`` (holding the hover height)."""
     h = max(gear_height, 0.0)
     envelope = min(s.nominal_rate, s.touch_rate + s.slope * h)
-    if elapsed >= s.patience or abs(along_track_error) <= s.capture:
-        return envelope
+    if elapsed >= s.patience:
+        return envelope, "patience"
+    if abs(along_track_error) <= s.capture:
+        return envelope, "capture"
     if along_track_error * ground_speed < 0.0 and abs(ground_speed) > _CLOSING_SPEED:
         arrival = abs(along_track_error) / abs(ground_speed)  # [s] to the set distance
         # down to the hover height at once, from there timed to meet the ground there
         if h > s.hover_height:
-            return envelope
-        return min(h / arrival, max(envelope, s.catch_rate))
+            return envelope, "closing"
+        return min(h / arrival, max(envelope, s.catch_rate)), "catch"
     # moving away, or nearly still, off the point: down to the hover height and wait
-    return envelope if h > s.hover_height else 0.0
+    return (envelope, "descend") if h > s.hover_height else (0.0, "wait")
 
 
 class TerminalDescent:
@@ -150,6 +165,7 @@ class TerminalDescent:
         self._sink_integral = 0.0          # [m]
         self._pitch_integral = 0.0         # [rad s]
         self.last_sink_reference = math.nan  # [m/s], for reports and tests
+        self.last_branch = ""                # its case (:func:`sink_branch`)
 
     def _line_fit(self, phi: float, f_x: float, f_up: float) -> tuple[float, float]:
         """The side lever whose thrust along the line phi (earth axes, from the forward
@@ -181,7 +197,8 @@ class TerminalDescent:
         dt = 0.0 if self._last is None else max(t - self._last, 0.0)
         self._last = t
         err_x = x_e - p.target
-        v_ref = sink_reference(gear_height, err_x, ground_speed, t - self.start, s)
+        v_ref, self.last_branch = sink_branch(gear_height, err_x, ground_speed,
+                                              t - self.start, s)
         self.last_sink_reference = v_ref
         err_v = v_ref + climb_rate  # > 0: sinking slower than wanted
         self._sink_integral = min(max(self._sink_integral + err_v * dt, -20.0), 20.0)
