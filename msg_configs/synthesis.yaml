@@ -56,8 +56,8 @@ final_descent_pitch_damping: {value: 0.9, unit: "1"}
 # the final descent takes over for good once the lowest gear is below this height (after
 # the ballast drop): in light turbulence the program alone met the ground before T in 29
 # of 50 landings, none below 0.5 m/s; handed over at 6 m, 49 of 50 touch down below
-# 0.5 m/s with the settings below (an earlier law: 3 m 35 of 46, 10 m 5 runs without
-# touchdown)
+# 0.5 m/s with the settings below, 50 of 50 with the pitch guard (an earlier law: 3 m 35
+# of 46, 10 m 5 runs without touchdown)
 final_descent_height: {value: 6, unit: m, note: "0: the final descent only after T"}
 final_descent_pitch_guard: {value: 8, unit: deg,
                             note: "in the terminal phase a pitch beyond this hands the ship

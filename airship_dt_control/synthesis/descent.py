@@ -3,9 +3,10 @@
 The program of eqs. 10-13 is a whole-horizon plan re-solved from the current state;
 close to the ground it cannot reject the gusts of the last seconds (flown by the
 program to the ground, 29 of 50 light-turbulence landings met it before T, none of
-them at a sink below 0.5 m/s; handed to this law at 6 m, 49 of 50 touch down below
-0.5 m/s). Once the lowest gear is below ``final_descent_height`` (after the ballast
-drop, when one is planned), or at T_eff without a touchdown, the controller hands the
+them at a sink below 0.5 m/s; handed to this law at 6 m, or earlier when the terminal
+phase's plan pitches the ship beyond 8 deg, 50 of 50 touch down below 0.5 m/s). Once the
+lowest gear is below ``final_descent_height`` (after the ballast drop, when one is
+planned), on that pitch guard, or at T_eff without a touchdown, the controller hands the
 ship to this law for good (:class:`TerminalDescent`, a terminal phase in the sense of
 the issue: the end of the horizon made well conditioned by taking it out of the plan).
 
