@@ -148,20 +148,20 @@ def test_below_the_handover_height_the_final_descent_flies_for_good() -> None:
     ctl.a = np.zeros(ctl.config.layout.size)
     high = _state(x_e=900.0, z_e=-(gear_z + 6.5))
     low = _state(x_e=900.0, z_e=-(gear_z + 5.5))
-    assert not ctl.check_descent_height(100.0, high)
+    assert not ctl.check_handover(100.0, high)
     assert ctl.phase(100.0) == "PROGRAM"
-    assert ctl.check_descent_height(100.1, low)
+    assert ctl.check_handover(100.1, low)
     assert ctl.phase(100.2) == "FINAL_DESCENT"
-    assert ctl.check_descent_height(100.3, high)  # for good: no return to the program
+    assert ctl.check_handover(100.3, high)  # for good: no return to the program
     assert ctl.program_commands(100.3, high) == ctl.final_descent(100.3, high)
     off = DTLandingController(SC, dataclasses.replace(CFG, final_descent_height=0.0))
-    assert not off.check_descent_height(100.0, low)
+    assert not off.check_handover(100.0, low)
     # with a drop planned, not before the drop (the law is for the touchdown's masses)
     turb = load_scenario(scenario_dir() / "turbulent_landing.yaml")
     ctl = DTLandingController(turb, CFG)
-    assert not ctl.check_descent_height(100.0, low)
+    assert not ctl.check_handover(100.0, low)
     ctl.notify_ballast_drop()
-    assert ctl.check_descent_height(100.1, low)
+    assert ctl.check_handover(100.1, low)
 
 
 def test_a_pitch_slam_in_the_terminal_phase_hands_over_at_any_height() -> None:
@@ -175,16 +175,16 @@ def test_a_pitch_slam_in_the_terminal_phase_hands_over_at_any_height() -> None:
     ctl = DTLandingController(SC, cfg)
     ctl.a = np.zeros(ctl.config.layout.size)
     # before the terminal phase the program may pitch the ship as it plans
-    assert not ctl.check_descent_height(t_land - 30.0, slam)
+    assert not ctl.check_handover(t_land - 30.0, slam)
     ctl.landing_time(t_land - ctl.config.terminal_floor)  # T_eff frozen
-    assert not ctl.check_descent_height(t_land - 10.0, level)
-    assert ctl.check_descent_height(t_land - 9.9, slam)
-    assert ctl.check_descent_height(t_land - 9.8, level)  # for good
+    assert not ctl.check_handover(t_land - 10.0, level)
+    assert ctl.check_handover(t_land - 9.9, slam)
+    assert ctl.check_handover(t_land - 9.8, level)  # for good
     assert ctl.phase(t_land - 9.8) == "FINAL_DESCENT"
     off = DTLandingController(SC, dataclasses.replace(CFG, final_descent_pitch_guard=0.0))
     off.a = np.zeros(off.config.layout.size)
     off.landing_time(t_land - off.config.terminal_floor)
-    assert not off.check_descent_height(t_land - 9.9, slam)
+    assert not off.check_handover(t_land - 9.9, slam)
 
 
 def test_the_sink_guard_acts_beyond_the_envelope_only() -> None:

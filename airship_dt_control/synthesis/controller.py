@@ -462,13 +462,13 @@ class DTLandingController:
     def in_final_descent(self, t: float) -> bool:
         """True when the final descent flies the ship (``final_descent_rate`` > 0): after
         T_eff, or from the cycle the lowest gear came below ``final_descent_height``
-        (:meth:`check_descent_height`)."""
+        (:meth:`check_handover`)."""
         if self.config.final_descent_rate <= 0.0:
             return False
         return (self._descent_from is not None and t >= self._descent_from) \
             or t > self.landing_time(t)
 
-    def check_descent_height(self, t: float, state: Any) -> bool:
+    def check_handover(self, t: float, state: Any) -> bool:
         """Hand the ship to the final descent for good (after the ballast drop, when one
         is planned: the descent's law is written for the touchdown's mass properties)
         when its lowest gear is below ``final_descent_height``, or, in the terminal phase
@@ -478,8 +478,8 @@ class DTLandingController:
         0.91 m/s at the touchdown, 3 s after the handover at 6 m). True when the final
         descent flies the ship at t."""
         cfg = self.config
-        if (self._descent_from is not None or cfg.final_descent_rate <= 0.0
-                or not (self._dropped or not self._drop_planned)):
+        drop_pending = self._drop_planned and not self._dropped
+        if self._descent_from is not None or cfg.final_descent_rate <= 0.0 or drop_pending:
             return self.in_final_descent(t)
         x = np.asarray(state, dtype=float)
         low = (cfg.final_descent_height > 0.0
@@ -909,7 +909,7 @@ class DTLandingController:
         if info is not None and hasattr(info, "wind_u"):
             self._air_u = float(info.wind_u)
         x = np.asarray(state, dtype=float)
-        descending = self.a is not None and self.check_descent_height(t, x)
+        descending = self.a is not None and self.check_handover(t, x)
         due = self.a is None or (not descending and not self.in_hold(t) and (
             self.config.resolve_period <= 0.0 or t >= self._next_solve - 1e-9))
         if descending:
