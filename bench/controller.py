@@ -15,6 +15,8 @@ from airship_dt_control.synthesis import DTLandingController
 from airship_sim.scenario import load_scenario
 from airship_sim.simulation import simulate
 
+from .timing import best_time
+
 
 def bench_controller() -> dict[str, float]:
     sc = load_scenario()
@@ -32,15 +34,7 @@ def bench_controller() -> dict[str, float]:
     state = res.states[i]
     t_eff = ctl.landing_time(rep.time)
 
-    def best(fn: object, n: int = 20) -> float:
-        out = []
-        for _ in range(n):
-            s = time.perf_counter()
-            fn()  # type: ignore[operator]
-            out.append(time.perf_counter() - s)
-        return min(out)
-
-    with_duals = best(lambda: ctl.evaluate(rep.program, rep.time, state))
+    with_duals = best_time(lambda: ctl.evaluate(rep.program, rep.time, state), 20)
     # the same propagation without derivatives, on the planning integrator itself
     ta = ctl.problem._ta
     assert ta is not None
@@ -49,7 +43,7 @@ def bench_controller() -> dict[str, float]:
         ta.state, ta.time = state, rep.time
         ta.propagate_until(t_eff)
 
-    without = best(plain)
+    without = best_time(plain, 20)
     td = res.touchdown
     figures = {
         "controller_cycle_ms_p50": float(np.percentile(ms, 50)),

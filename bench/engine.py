@@ -34,8 +34,6 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -44,25 +42,13 @@ from scipy.integrate import solve_ivp
 from airship_dt_control import dt
 from airship_dt_control.dt import examples
 
+from .timing import best_time
+
 __all__ = ["bench_engine"]
 
 T_END = 300.0
 SENS_PARAMS = ("thrust", "mu", "c_mq")
 SENS_PARAMS_8 = ("thrust", "mu", "mass", "m_u", "m_w", "i_y", "c_mq", "c_m_alpha")
-
-
-def _best(fn: Callable[[], Any], repeats: int, min_time: float = 0.0) -> float:
-    """Best wall time of fn() in seconds, over at least ``repeats`` calls (and
-    at least ``min_time`` seconds in total)."""
-    best = float("inf")
-    n = 0
-    start = time.perf_counter()
-    while n < repeats or time.perf_counter() - start < min_time:
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-        n += 1
-    return best
 
 
 _CHILD = r"""
@@ -134,7 +120,7 @@ def _dt_run(v: _Vehicle, tol: float, repeats: int) -> dict[str, Any]:
         return ta.propagate_until(T_END)
 
     res = once()
-    seconds = _best(once, repeats, min_time=0.3)
+    seconds = best_time(once, repeats, min_time=0.3)
     # the compiled driver alone, on the integrator's own arrays (API overhead excluded)
     k = v.model.kernel()
     n_int = k.n_integrated
@@ -158,7 +144,7 @@ def _dt_run(v: _Vehicle, tol: float, repeats: int) -> dict[str, Any]:
     kernel_only()
     if not np.array_equal(x[: v.x0.size], res.state):  # pragma: no cover
         raise RuntimeError("the direct kernel call does not reproduce the API result")
-    kernel_s = _best(kernel_only, repeats, min_time=0.3)
+    kernel_s = best_time(kernel_only, repeats, min_time=0.3)
     return {"seconds": seconds, "kernel_seconds": kernel_s, "error": v.error(res.state),
             "n_steps": res.n_steps, "order": ta.order}
 
@@ -188,7 +174,7 @@ def _rk4_matching(v: _Vehicle, target_error: float, repeats: int) -> dict[str, A
             n_hi = mid
         else:
             n_lo = mid
-    seconds = _best(lambda: v.rk4(n_hi), max(3, repeats // 10), min_time=0.3)
+    seconds = best_time(lambda: v.rk4(n_hi), max(3, repeats // 10), min_time=0.3)
     return {"seconds": seconds, "n_steps": n_hi, "error": err(n_hi),
             "target_error": target_error}
 
@@ -245,7 +231,7 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
         sol_holder.append(solve_ivp(v.rhs, (0.0, T_END), v.x0, method="DOP853", rtol=1e-12,
                                     atol=1e-12))
 
-    dop_s = _best(dop, 3)
+    dop_s = best_time(dop, 3)
     dop_sol = sol_holder[-1]
     out["dop853_ms"] = dop_s * 1e3
     out["dop853_error"] = v.error(dop_sol.y[:, -1])
@@ -258,7 +244,7 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
     rng = np.random.default_rng(1)
     states = v.x0 + rng.normal(scale=[0.5, 0.1, 0.002, 1.0, 1.0, 0.01],
                                size=(batch_size, v.x0.size))
-    batch_s = _best(lambda: dt.propagate_batch(v.model, states, T_END, inputs=v.u,
+    batch_s = best_time(lambda: dt.propagate_batch(v.model, states, T_END, inputs=v.u,
                                                params=v.p, tol=1e-12), 3)
     out["batch_us_per_trajectory"] = batch_s / batch_size * 1e6
     out["batch_size"] = batch_size
@@ -290,10 +276,10 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
         ta.propagate_until(T_END, sensitivities=sens_8)
 
     params_8()
-    plain_s = _best(plain, repeats, min_time=0.3)
-    sens_s = _best(with_sens, repeats, min_time=0.3)
-    sens_p_s = _best(params_only, repeats, min_time=0.3)
-    sens_8_s = _best(params_8, repeats, min_time=0.3)
+    plain_s = best_time(plain, repeats, min_time=0.3)
+    sens_s = best_time(with_sens, repeats, min_time=0.3)
+    sens_p_s = best_time(params_only, repeats, min_time=0.3)
+    sens_8_s = best_time(params_8, repeats, min_time=0.3)
     out["sensitivity_cost_params_only"] = sens_p_s / plain_s
     rows.append((f"sensitivities, {len(SENS_PARAMS)} parameters only",
                  f"{sens_p_s * 1e3:.4f} ms",

@@ -87,7 +87,6 @@ Where the DT time goes (headline run, measured 2026-12-12)
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -97,6 +96,8 @@ import numpy as np
 from airship_dt_control.dt import taylor_order
 from airship_sim.scenario import Scenario, load_scenario, scenario_dir
 from airship_sim.simulation import AirshipSimulator, open_loop_controller, tick_times
+
+from .timing import best_time
 
 __all__ = ["bench_landing", "bench_run"]
 
@@ -129,19 +130,6 @@ class _DTSetting:
 #: the timed runs of a method's chosen setting span at least this much wall time (so the
 #: short DT runs meet as many moments of the shared machine's load as the long RK4 runs)
 _MIN_TIME = 0.25
-
-
-def _best(fn: Callable[[], Any], repeats: int, min_time: float = 0.0) -> float:
-    """Best time of at least ``repeats`` runs spanning at least ``min_time`` s."""
-    best = float("inf")
-    n = 0
-    start = time.perf_counter()
-    while n < repeats or time.perf_counter() - start < min_time:
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-        n += 1
-    return best
 
 
 def _schedule(sc: Scenario, ticks: str) -> list[tuple[float, float, np.ndarray]]:
@@ -189,14 +177,14 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
             for st in fam:
                 x, n = run("dt", **st.kwargs())()
                 if err(x, ref) <= target:
-                    cands.append((st, _best(run("dt", **st.kwargs()), repeats), n))
+                    cands.append((st, best_time(run("dt", **st.kwargs()), repeats), n))
                     break
         if not cands:
             raise RuntimeError(f"DT does not reach {target:g}")
         best = min(cands, key=lambda c: c[1])[0]
         fn = run("dt", **best.kwargs())
         x, n = fn()
-        return best, err(x, ref), _best(fn, repeats, _MIN_TIME), n, cands
+        return best, err(x, ref), best_time(fn, repeats, _MIN_TIME), n, cands
 
     def rk4_for(target: float, ref: np.ndarray) -> tuple[float, float, float, int]:
         span = 2.0  # steps of span / n seconds, n found by bisection
@@ -216,7 +204,7 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
                 lo = mid
         fn = run("rk4", rk4_step=span / hi)
         x, n = fn()
-        return span / hi, err(x, ref), _best(fn, repeats, _MIN_TIME), n
+        return span / hi, err(x, ref), best_time(fn, repeats, _MIN_TIME), n
 
     st8, e_dt8, t_dt8, n_dt8, cands8 = dt_for(1e-8, x_dop13)
     rows.append((f"{st8.label()} (1e-8 vs DOP853)", e_dt8, t_dt8, n_dt8))
@@ -229,7 +217,7 @@ def bench_run(file: str, ticks: str, repeats: int = 5,
     x_rk_fine, _ = run("rk4", rk4_step=h12 / 4.0)()
     dop = run("dop853", rtol=1e-12, atol=1e-12)
     x_dop12, nfev = dop()
-    t_dop = _best(dop, max(1, repeats // 2), _MIN_TIME)
+    t_dop = best_time(dop, max(1, repeats // 2), _MIN_TIME)
     rows.append(("DOP853 rtol = atol = 1e-12", err(x_dop12, x_hi), t_dop, nfev))
     out = {
         "dt_vs_rk4_at_1e-8": t_rk8 / t_dt8,
