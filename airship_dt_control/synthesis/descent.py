@@ -42,10 +42,16 @@ This is also why the along-track hold is weak: after the drop the level ship is
 W_h = 0.98 kN heavy and the rear engine carries 0.71 kN of it for the trim, so the
 side pair's thrust line holds about 0.27 kN of lift; tilted to its 120 deg limit it
 pushes back with 0.16 kN, while a lull of 2 m/s in 20 s pushes the ship forward with
-about (rho V + A11) du/dt = 1.1 kN (Froude-Krylov and added mass of the air). In light
-turbulence the program hands the ship over 2-40 m short of the set distance at up to
-2.9 m/s (it has traded height for braking); most such ships overshoot and wait out the
-patience, so the along-track error at touchdown is mostly the drift of that wait.
+about (rho V + A11) du/dt = 1.1 kN (Froude-Krylov and added mass of the air). No law
+does better on average: braking harder for a while lifts more than the weight (the
+ship climbs) and must be paid back with less lift later, so over any interval of level
+flight the mean backward force is at most tan 30 deg times the side pair's mean lift,
+0.16 kN; only a nose-up pitch raises it (about 0.13 kN a degree, the pendulum then
+trimming part of the moment). In light turbulence the program hands the ship over 2-40 m
+short of the set distance at up to 2.9 m/s (it has traded height for braking). Of 50
+light landings (session 6) the 20 that end inside the capture radius are all within
+5 m; the others end on a timed drop that meets the ground early (18), or are set down
+by a gust while they wait at the hover height (10), or end on the patience (2).
 
 The sink reference (:func:`sink_reference`) times the touchdown. The ship follows the
 air's along-track motion, so it is not held over the point but caught as it passes:
