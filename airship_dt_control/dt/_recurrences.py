@@ -12,7 +12,9 @@ hyperbolic tangent, arc tangents.
 ``d[i, k, m]`` holds the derivative of ``c[i, k]`` along seed direction m
 (forward-mode derivatives carried on the spectra), the directions padded with
 zero seeds to a multiple of ``LANES``. Each ``*_d`` recurrence is the exact
-derivative of its primal recurrence, runs after it at the same order (the
+derivative of its primal recurrence (the primal's derivative written out term by
+term, or, where that is cheaper, the chain rule on the series, equal to it in
+exact arithmetic: sine and cosine), runs after it at the same order (the
 derivatives never feed the primal spectra) and works on a group of adjacent
 directions with one accumulator per lane: the lanes are independent chains of
 the same arithmetic, which the compiler keeps in registers and packs into SIMD
@@ -271,8 +273,7 @@ def choose_sign(value, current, locked):
 # of 12): a convolution's primal factors are loaded once per term for every
 # lane of the group, its loop runs once per group instead of once per 4 lanes,
 # and the accumulators' add latency is hidden by the group's independent chains.
-# Each lane's arithmetic is the same in every width (and the same as the
-# primal recurrence's derivative written out term by term), so a direction's
+# Each lane's arithmetic is the same in every width, so a direction's
 # derivatives do not depend on the width that computed them.
 
 #: group widths, widest first; nd (a multiple of LANES) is covered greedily
@@ -386,26 +387,23 @@ _DUAL_TEMPLATES = {
     d[i, k, @] = (d[a, k, @] - s@ / k - wk * d[a, 0, @]) / a0
 """),
     # --- trigonometric and hyperbolic
+    # by the chain rule, d sin(a) = cos(a) da and d cos(a) = -sin(a) da: one
+    # Cauchy product each with the argument's derivatives (which both share),
+    # half the arithmetic of differentiating the recurrence k s(k) = sum j a(j)
+    # co(k-j) term by term, and equal to it in exact arithmetic (the coefficients
+    # are those of sin and cos of the argument's series). At order 0 it is
+    # cos(a0) da0 and -(sin(a0) da0), as before.
     "sincos_d": ("s_row, c_row, a", """
-    if k == 0:
-        sn0 = c[s_row, 0]
-        cs0 = c[c_row, 0]
-        x@ = d[a, 0, @]
-        d[s_row, 0, @] = cs0 * x@
-        d[c_row, 0, @] = -sn0 * x@
-        return
     s@ = 0.0
-    for j in range(1, k + 1):
-        ja = j * c[a, j]
-        jcc = j * c[c_row, k - j]
-        s@ += d[a, j, @] * jcc + ja * d[c_row, k - j, @]
     q@ = 0.0
-    for j in range(1, k + 1):
-        ja = j * c[a, j]
-        jcs = j * c[s_row, k - j]
-        q@ -= d[a, j, @] * jcs + ja * d[s_row, k - j, @]
-    d[s_row, k, @] = s@ / k
-    d[c_row, k, @] = q@ / k
+    for j in range(k + 1):
+        cc = c[c_row, j]
+        cs = c[s_row, j]
+        x@ = d[a, k - j, @]
+        s@ += cc * x@
+        q@ += cs * x@
+    d[s_row, k, @] = s@
+    d[c_row, k, @] = -q@
 """),
     "tan_like_d": ("i, v, a, sgn", """
     if k == 0:
