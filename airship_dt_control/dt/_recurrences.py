@@ -33,7 +33,9 @@ import math
 import re
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.extending import intrinsic
 
 # mypy: ignore-errors
 
@@ -260,6 +262,29 @@ def choose_sign(value, current, locked):
     return current
 
 
+@intrinsic
+def fma(typingctx, a, b, s):
+    """a * b + s rounded once (``llvm.fma``), for the derivative recurrences.
+
+    Written out, not left to the compiler's contraction of ``a * b + s``: LLVM
+    contracts (or not) depending on how the SLP vectoriser packed the lanes,
+    so a lane's result would depend on the group width that computed it; the
+    intrinsic is the same single rounding in every lane, scalar or packed
+    (``llvm.fma.v4f64``), on any target (in software where there is no FMA
+    unit). One instruction instead of a multiplication and an addition."""
+    sig = types.float64(a, b, s)
+
+    def codegen(context, builder, signature, args):
+        vals = [context.cast(builder, v, t, types.float64)
+                for v, t in zip(args, signature.args, strict=True)]
+        f64 = ir.DoubleType()
+        fn = builder.module.declare_intrinsic("llvm.fma", [f64],
+                                              ir.FunctionType(f64, [f64, f64, f64]))
+        return builder.call(fn, vals)
+
+    return sig, codegen
+
+
 # --- derivative recurrences: templates of lane groups -------------------------------------
 #
 # Each ``*_d`` recurrence is written once below for one group of lanes, as the
@@ -297,40 +322,42 @@ _DUAL_TEMPLATES = {
     "scale_d": ("i, a, s", """
     cs = c[s, 0]
     ca = c[a, k]
-    x@ = d[a, k, @] * cs + ca * d[s, 0, @]
+    x@ = fma(ca, d[s, 0, @], d[a, k, @] * cs)
     d[i, k, @] = x@
 """),
     # --- products and quotients
     "mul_d": ("i, a, b", """
     s@ = 0.0
+    t@ = 0.0
     for j in range(k + 1):
         ca = c[a, k - j]
         cb = c[b, j]
-        s@ += d[a, k - j, @] * cb + ca * d[b, j, @]
-    d[i, k, @] = s@
+        s@ = fma(ca, d[b, j, @], s@)
+        t@ = fma(cb, d[a, k - j, @], t@)
+    d[i, k, @] = s@ + t@
 """),
     "square_d": ("i, a", """
     s@ = 0.0
     for j in range(k + 1):
         ca = 2.0 * c[a, j]
-        s@ += ca * d[a, k - j, @]
+        s@ = fma(ca, d[a, k - j, @], s@)
     d[i, k, @] = s@
 """),
     "div_d": ("i, a, b", """
     b0 = c[b, 0]
     s@ = d[a, k, @]
     for j in range(k + 1):
-        cw = c[i, k - j]
-        s@ -= d[b, j, @] * cw
+        cw = -c[i, k - j]
+        s@ = fma(cw, d[b, j, @], s@)
     for j in range(1, k + 1):
-        cb = c[b, j]
-        s@ -= cb * d[i, k - j, @]
+        cb = -c[b, j]
+        s@ = fma(cb, d[i, k - j, @], s@)
     d[i, k, @] = s@ / b0
 """),
     "div_const_d": ("i, a, b", """
     b0 = c[b, 0]
     w = c[i, k]
-    x@ = (d[a, k, @] - w * d[b, 0, @]) / b0
+    x@ = fma(-w, d[b, 0, @], d[a, k, @]) / b0
     d[i, k, @] = x@
 """),
     # --- algebraic functions
@@ -338,8 +365,8 @@ _DUAL_TEMPLATES = {
     w0 = c[i, 0]
     s@ = d[a, k, @]
     for j in range(1, k + 1):
-        cw = 2.0 * c[i, j]
-        s@ -= cw * d[i, k - j, @]
+        cw = -2.0 * c[i, j]
+        s@ = fma(cw, d[i, k - j, @], s@)
     d[i, k, @] = s@ / (2.0 * w0)
 """),
     "power_d": ("i, a, alpha", """
@@ -400,8 +427,8 @@ _DUAL_TEMPLATES = {
         cc = c[c_row, j]
         cs = c[s_row, j]
         x@ = d[a, k - j, @]
-        s@ += cc * x@
-        q@ += cs * x@
+        s@ = fma(cc, x@, s@)
+        q@ = fma(cs, x@, q@)
     d[s_row, k, @] = s@
     d[c_row, k, @] = -q@
 """),
@@ -490,7 +517,9 @@ _DUAL_TEMPLATES = {
     x@ = d[f, k, @] * inv
     d[i, k + 1, @] = x@
 """),
-    # the derivatives of state s summed at h by Horner's rule (k: the order)
+    # the derivatives of state s summed at h by Horner's rule (k: the order); no
+    # fma: the arithmetic of the derivatives' dense output in _driver._propagate,
+    # so that a grid time at a step's end gives the step's Jacobian bit for bit
     "horner_d": ("xd, s, r, h", """
     a@ = d[r, k, @]
     for j in range(k - 1, -1, -1):
@@ -578,7 +607,7 @@ import numpy as np
 from numba import njit
 
 from airship_dt_control.dt._recurrences import (U1, U2, U3, U4, U5, U6, U7, U8, U9, U10,
-                                                U11)
+                                                U11, fma)
 '''
 
 
