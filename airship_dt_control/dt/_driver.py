@@ -10,14 +10,16 @@ numba's compiled code beside it.
 One step (``_step``):
 
 1. the spectra of all nodes are computed order by order (eq. 9 of the
-   paper, ``X(k+1) = F(k) / (k+1)`` at unit scale), with their forward-mode
-   derivatives when asked for (``_jet_both``: the primal recurrence at order
-   k and the derivatives' at k - 1 interleaved);
+   paper, ``X(k+1) = F(k) / (k+1)`` at unit scale);
 2. the step h comes from the Jorba-Zou rule (adaptive mode, ``h_fixed`` 0:
    order from tol, step from the radius of convergence), from the tolerance
    at a given order, with a stability bound for fast decaying modes (adaptive
    mode at a given order, ``h_fixed`` < 0: :func:`_tol_step`) or is given
-   (fixed mode, ``h_fixed`` > 0, as the paper's segments);
+   (fixed mode, ``h_fixed`` > 0, as the paper's segments); then, when
+   derivatives are asked for, their spectra (``_jet_d``), once: they do not
+   take part in choosing the step or the switches' branches (h is frozen:
+   the step is the primal's), so they are computed after those, and not
+   again when a switch's branch changes at the step's start;
 3. the step is shortened to the first zero of any switching condition
    (x|x|, where) and of any terminal event, located on the polynomial;
 4. the new state is the spectrum summed at h (eq. 11), by Horner's rule;
@@ -64,11 +66,6 @@ def _jet(c, order, sw, lock):  # pragma: no cover - replaced in kernels
 
 @njit(cache=True)
 def _jet_d(c, d, nd, order, sw):  # pragma: no cover - replaced in kernels
-    raise RuntimeError("the driver template is not a kernel")
-
-
-@njit(cache=True)
-def _jet_both(c, d, nd, order, sw, lock):  # pragma: no cover - replaced in kernels
     raise RuntimeError("the driver template is not a kernel")
 
 
@@ -389,19 +386,19 @@ def _init_call(c, d, nd, params, dparams):
 
 @njit(cache=True)
 def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_sgn,
-          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt, sw_br, xn):
+          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt, sw_br, sw_d, xn):
     """One Taylor step from (t, x). Updates x, xd, sw, lock, ev_last in place;
     records non-terminal events. Returns (code, h, terminal_event_index, n_ev).
-    ``sw_br`` is work space (NSW, 2) for the switches' sample brackets, ``xn``
-    (NX,) for the new state."""
+    ``sw_br`` is work space (NSW, 2) for the switches' sample brackets, ``sw_d``
+    (NSW,) for the branches of the derivatives' spectra, ``xn`` (NX,) for the
+    new state."""
     # 1. spectra; a switch locked at the previous step's end keeps its branch
     for _attempt in range(2):
         _load_state(c, d, nd, x, xd, t)
+        _jet(c, order, sw, lock)
         if nd > 0:
-            # with the derivatives (h frozen; computed again if a branch changes)
-            _jet_both(c, d, nd, order, sw, lock)
-        else:
-            _jet(c, order, sw, lock)
+            for j in range(NSW):
+                sw_d[j] = sw[j]  # the branches of these spectra (the test below may flip sw)
         # 2. step size
         if h_fixed > 0.0:
             h = h_fixed
@@ -435,6 +432,10 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
                 retry = True
         if not retry:
             break
+    if nd > 0:
+        # the derivatives' spectra, once the step's spectra are final: on their
+        # branches, h frozen (the derivatives take no part in choosing it)
+        _jet_d(c, d, nd, order, sw_d)
     # 3. zeros of switching conditions: the step never crosses a kink. The first
     # zero is the smallest refined zero > 0 (the first switch in index order on a
     # tie). A zero lies in its sample bracket, so once one switch's zero z > 0 is
@@ -581,6 +582,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
     _init_call(c, d, nd, params, dparams)
     ev_sgn = np.zeros(max(NEV, 1))
     sw_br = np.empty((max(NSW, 1), 2))
+    sw_d = np.empty(max(NSW, 1))
     xn = np.empty(NX)
     t = t0
     n_steps = 0
@@ -608,7 +610,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
             break
         code, h, ev_hit, n_ev = _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw,
                                       lock, ev_last, ev_sgn, ev_buf_idx, ev_buf_t, n_ev,
-                                      tc, tcd, ev_dt, sw_br, xn)
+                                      tc, tcd, ev_dt, sw_br, sw_d, xn)
         if code == 3:
             outcome = 3
             break

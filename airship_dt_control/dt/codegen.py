@@ -16,17 +16,13 @@ rows of running costs. The generator writes two functions:
     conditions and events need (the states' order p comes from order p-1);
 ``_jet_d``
     when sensitivities are asked for, after ``_jet`` (the primal spectra do
-    not depend on their derivatives): the derivatives of the time-varying
+    not depend on their derivatives) and once a step's branches are settled
+    (the driver calls it after the step size and the switches' branches, see
+    :func:`._driver._step`): the derivatives of the time-varying
     nodes that depend on a state or a parameter, order by order; at each
     order the directions are covered by groups of lanes (12, 8 or 4 wide,
     widest first), each chunk of the recurrence written once per width so
-    that its derivative recurrences (:mod:`._duals`) inline;
-``_jet_both``
-    what the driver calls with derivatives: with at least 12 directions, the
-    primal recurrence at order k and the derivatives' at k - 1 for the first
-    12 interleaved in one chunk (the primal's latency-bound chains and the
-    derivatives' lanes overlap in the processor), the other directions after
-    it; with fewer, ``_jet`` then ``_jet_d``.
+    that its derivative recurrences (:mod:`._duals`) inline.
 
 Chains of linear nodes (sums, differences, negations, products and quotients by a
 node constant over the step) whose intermediates have one linear consumer and are
@@ -490,56 +486,25 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
             _expand(ln, w) if "@" in ln else [_DUAL_CALL.sub(rf"\g<1>{w}(c, d, m, ", ln)])]
             for b in blocks]
 
-    def group_calls(calls: list[str], kvar: str, ind: str) -> list[str]:
-        return [f"{ind}{cl.replace('(c, d, m, k,', f'(c, d, np.uint64(m), {kvar},')}"
+    def group_calls(calls: list[str], ind: str) -> list[str]:
+        return [f"{ind}{cl.replace('(c, d, m, k,', '(c, d, np.uint64(m), k,')}"
                 for cl in calls]
 
-    def by_groups(blocks: list[list[str]], name: str, ind: str, kvar: str = "k",
-                  start: str = "0") -> list[str]:
-        """Calls of the chunks of blocks on every group of lanes from ``start``."""
+    def by_groups(blocks: list[list[str]], name: str, ind: str) -> list[str]:
+        """Calls of the chunks of blocks on every group of lanes."""
         if not blocks:
             return []
         calls = {w: chunks(at_width(blocks, w), f"{name}{w}_", "c, d, m, k, sw")
                  for w in WIDTHS}
-        lines = [f"{ind}m = {start}"]
+        lines = [f"{ind}m = 0"]
         for w in WIDTHS:
-            lines += [f"{ind}while nd - m >= {w}:", *group_calls(calls[w], kvar, ind + "    "),
+            lines += [f"{ind}while nd - m >= {w}:", *group_calls(calls[w], ind + "    "),
                       f"{ind}    m += {w}"]
         return lines
 
     dcalls = by_groups(dual_blocks, "_jet_d_part", "        ")
     dtcalls = by_groups(top_blocks, "_jet_d_top_part", "    ")
 
-    # with derivatives, the primal recurrence at order k and the derivatives'
-    # at order k - 1 (which need the primal spectra up to k - 1 only) run in
-    # one chunk, their recurrences interleaved: the primal's are latency-bound
-    # chains, the derivatives' fill the arithmetic units (a few independent
-    # lanes), and out-of-order execution overlaps them. The first group of
-    # lanes goes with the primal recurrence, the others after it.
-    def to_kd(block: list[str]) -> list[str]:
-        return [re.sub(r"\binv\b", "invd", re.sub(r"\bk\b", "kd", ln)) for ln in block]
-
-    prim_blocks = [*jet_blocks, ["    inv = 1.0 / (k + 1)", *(ln[4:] for ln in upd)]]
-    kd_blocks = [to_kd(b) for b in dual_blocks]
-    both_blocks: list[list[str]] = []
-    n_p, n_d = len(prim_blocks), len(kd_blocks)
-    ip = jd = 0
-    while ip < n_p or jd < n_d:
-        if ip < n_p and (jd >= n_d or ip * n_d <= jd * n_p):
-            both_blocks.append(prim_blocks[ip])
-            ip += 1
-        else:
-            both_blocks.append(kd_blocks[jd])
-            jd += 1
-    # (only for a first group of the widest width: the fused chunks hold the
-    # primal recurrence again, and compile time counts too)
-    w0 = WIDTHS[0]
-    bcalls = chunks(at_width(both_blocks, w0), f"_jet_both_part{w0}_",
-                    "c, d, m, k, kd, sw, lock", 4 * _CHUNK_NODES)
-    first = [*(f"        {cl.replace('(c, d, m,', '(c, d, np.uint64(0),')}" for cl in bcalls),
-             f"        m0 = {w0}"]
-    rest = by_groups(dual_blocks, "_jet_d_part", "        ", kvar="kd", start="m0")
-    tail = by_groups(dual_blocks, "_jet_d_part", "    ")
     i64 = "dtype=np.int64"
     src = [
         "",
@@ -580,28 +545,6 @@ def _generate(tm: TracedModel) -> tuple[str, int, int]:
         "def _jet_d(c, d, nd, order, sw):",
         "    for k in range(order):",
         *dcalls,
-        "    k = order",
-        *dtcalls,
-        "",
-        "",
-        "@njit(cache=True)",
-        "def _jet_both(c, d, nd, order, sw, lock):",
-        f"    if nd < {w0}:",
-        "        _jet(c, order, sw, lock)",
-        "        _jet_d(c, d, nd, order, sw)",
-        "        return",
-        "    k = 0",
-        *("    " + cl for cl in calls),
-        "    inv = 1.0",
-        *(ln[4:] for ln in upd),
-        "    for k in range(1, order):",
-        "        kd = k - 1",
-        *first,
-        *rest,
-        "    k = order",
-        *("    " + cl for cl in tcalls),
-        "    k = order - 1",
-        *tail,
         "    k = order",
         *dtcalls,
         "",
