@@ -504,7 +504,7 @@ _DUAL_TEMPLATES = {
     s@ = 0.0
     for j in range(k + 1):
         ca = 2.0 * c[a, j]
-        s@ += ca * d[a, k - j, @]
+        s@ = fma(ca, d[a, k - j, @], s@)
     d[i, k, @] = s@ * sgn
 """),
     # x|x| = sgn x^2 when the dual of x^2 (row sq) is already computed at order
