@@ -580,20 +580,34 @@ def square_d(c, d, nd, i, a, k):
 @njit(cache=True, nogil=True, error_model="numpy")
 def div_d12(c, d, m, i, a, b, k):
     b0 = c[b, 0]
-    s0 = d[a, k, m]
-    s1 = d[a, k, m + U1]
-    s2 = d[a, k, m + U2]
-    s3 = d[a, k, m + U3]
-    s4 = d[a, k, m + U4]
-    s5 = d[a, k, m + U5]
-    s6 = d[a, k, m + U6]
-    s7 = d[a, k, m + U7]
-    s8 = d[a, k, m + U8]
-    s9 = d[a, k, m + U9]
-    s10 = d[a, k, m + U10]
-    s11 = d[a, k, m + U11]
-    for j in range(k + 1):
+    w0 = -c[i, k]
+    s0 = fma(w0, d[b, 0, m], d[a, k, m])
+    s1 = fma(w0, d[b, 0, m + U1], d[a, k, m + U1])
+    s2 = fma(w0, d[b, 0, m + U2], d[a, k, m + U2])
+    s3 = fma(w0, d[b, 0, m + U3], d[a, k, m + U3])
+    s4 = fma(w0, d[b, 0, m + U4], d[a, k, m + U4])
+    s5 = fma(w0, d[b, 0, m + U5], d[a, k, m + U5])
+    s6 = fma(w0, d[b, 0, m + U6], d[a, k, m + U6])
+    s7 = fma(w0, d[b, 0, m + U7], d[a, k, m + U7])
+    s8 = fma(w0, d[b, 0, m + U8], d[a, k, m + U8])
+    s9 = fma(w0, d[b, 0, m + U9], d[a, k, m + U9])
+    s10 = fma(w0, d[b, 0, m + U10], d[a, k, m + U10])
+    s11 = fma(w0, d[b, 0, m + U11], d[a, k, m + U11])
+    u0 = 0.0
+    u1 = 0.0
+    u2 = 0.0
+    u3 = 0.0
+    u4 = 0.0
+    u5 = 0.0
+    u6 = 0.0
+    u7 = 0.0
+    u8 = 0.0
+    u9 = 0.0
+    u10 = 0.0
+    u11 = 0.0
+    for j in range(1, k + 1):
         cw = -c[i, k - j]
+        cb = -c[b, j]
         s0 = fma(cw, d[b, j, m], s0)
         s1 = fma(cw, d[b, j, m + U1], s1)
         s2 = fma(cw, d[b, j, m + U2], s2)
@@ -606,47 +620,55 @@ def div_d12(c, d, m, i, a, b, k):
         s9 = fma(cw, d[b, j, m + U9], s9)
         s10 = fma(cw, d[b, j, m + U10], s10)
         s11 = fma(cw, d[b, j, m + U11], s11)
-    for j in range(1, k + 1):
-        cb = -c[b, j]
-        s0 = fma(cb, d[i, k - j, m], s0)
-        s1 = fma(cb, d[i, k - j, m + U1], s1)
-        s2 = fma(cb, d[i, k - j, m + U2], s2)
-        s3 = fma(cb, d[i, k - j, m + U3], s3)
-        s4 = fma(cb, d[i, k - j, m + U4], s4)
-        s5 = fma(cb, d[i, k - j, m + U5], s5)
-        s6 = fma(cb, d[i, k - j, m + U6], s6)
-        s7 = fma(cb, d[i, k - j, m + U7], s7)
-        s8 = fma(cb, d[i, k - j, m + U8], s8)
-        s9 = fma(cb, d[i, k - j, m + U9], s9)
-        s10 = fma(cb, d[i, k - j, m + U10], s10)
-        s11 = fma(cb, d[i, k - j, m + U11], s11)
-    d[i, k, m] = s0 / b0
-    d[i, k, m + U1] = s1 / b0
-    d[i, k, m + U2] = s2 / b0
-    d[i, k, m + U3] = s3 / b0
-    d[i, k, m + U4] = s4 / b0
-    d[i, k, m + U5] = s5 / b0
-    d[i, k, m + U6] = s6 / b0
-    d[i, k, m + U7] = s7 / b0
-    d[i, k, m + U8] = s8 / b0
-    d[i, k, m + U9] = s9 / b0
-    d[i, k, m + U10] = s10 / b0
-    d[i, k, m + U11] = s11 / b0
+        u0 = fma(cb, d[i, k - j, m], u0)
+        u1 = fma(cb, d[i, k - j, m + U1], u1)
+        u2 = fma(cb, d[i, k - j, m + U2], u2)
+        u3 = fma(cb, d[i, k - j, m + U3], u3)
+        u4 = fma(cb, d[i, k - j, m + U4], u4)
+        u5 = fma(cb, d[i, k - j, m + U5], u5)
+        u6 = fma(cb, d[i, k - j, m + U6], u6)
+        u7 = fma(cb, d[i, k - j, m + U7], u7)
+        u8 = fma(cb, d[i, k - j, m + U8], u8)
+        u9 = fma(cb, d[i, k - j, m + U9], u9)
+        u10 = fma(cb, d[i, k - j, m + U10], u10)
+        u11 = fma(cb, d[i, k - j, m + U11], u11)
+    d[i, k, m] = (s0 + u0) / b0
+    d[i, k, m + U1] = (s1 + u1) / b0
+    d[i, k, m + U2] = (s2 + u2) / b0
+    d[i, k, m + U3] = (s3 + u3) / b0
+    d[i, k, m + U4] = (s4 + u4) / b0
+    d[i, k, m + U5] = (s5 + u5) / b0
+    d[i, k, m + U6] = (s6 + u6) / b0
+    d[i, k, m + U7] = (s7 + u7) / b0
+    d[i, k, m + U8] = (s8 + u8) / b0
+    d[i, k, m + U9] = (s9 + u9) / b0
+    d[i, k, m + U10] = (s10 + u10) / b0
+    d[i, k, m + U11] = (s11 + u11) / b0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def div_d8(c, d, m, i, a, b, k):
     b0 = c[b, 0]
-    s0 = d[a, k, m]
-    s1 = d[a, k, m + U1]
-    s2 = d[a, k, m + U2]
-    s3 = d[a, k, m + U3]
-    s4 = d[a, k, m + U4]
-    s5 = d[a, k, m + U5]
-    s6 = d[a, k, m + U6]
-    s7 = d[a, k, m + U7]
-    for j in range(k + 1):
+    w0 = -c[i, k]
+    s0 = fma(w0, d[b, 0, m], d[a, k, m])
+    s1 = fma(w0, d[b, 0, m + U1], d[a, k, m + U1])
+    s2 = fma(w0, d[b, 0, m + U2], d[a, k, m + U2])
+    s3 = fma(w0, d[b, 0, m + U3], d[a, k, m + U3])
+    s4 = fma(w0, d[b, 0, m + U4], d[a, k, m + U4])
+    s5 = fma(w0, d[b, 0, m + U5], d[a, k, m + U5])
+    s6 = fma(w0, d[b, 0, m + U6], d[a, k, m + U6])
+    s7 = fma(w0, d[b, 0, m + U7], d[a, k, m + U7])
+    u0 = 0.0
+    u1 = 0.0
+    u2 = 0.0
+    u3 = 0.0
+    u4 = 0.0
+    u5 = 0.0
+    u6 = 0.0
+    u7 = 0.0
+    for j in range(1, k + 1):
         cw = -c[i, k - j]
+        cb = -c[b, j]
         s0 = fma(cw, d[b, j, m], s0)
         s1 = fma(cw, d[b, j, m + U1], s1)
         s2 = fma(cw, d[b, j, m + U2], s2)
@@ -655,49 +677,51 @@ def div_d8(c, d, m, i, a, b, k):
         s5 = fma(cw, d[b, j, m + U5], s5)
         s6 = fma(cw, d[b, j, m + U6], s6)
         s7 = fma(cw, d[b, j, m + U7], s7)
-    for j in range(1, k + 1):
-        cb = -c[b, j]
-        s0 = fma(cb, d[i, k - j, m], s0)
-        s1 = fma(cb, d[i, k - j, m + U1], s1)
-        s2 = fma(cb, d[i, k - j, m + U2], s2)
-        s3 = fma(cb, d[i, k - j, m + U3], s3)
-        s4 = fma(cb, d[i, k - j, m + U4], s4)
-        s5 = fma(cb, d[i, k - j, m + U5], s5)
-        s6 = fma(cb, d[i, k - j, m + U6], s6)
-        s7 = fma(cb, d[i, k - j, m + U7], s7)
-    d[i, k, m] = s0 / b0
-    d[i, k, m + U1] = s1 / b0
-    d[i, k, m + U2] = s2 / b0
-    d[i, k, m + U3] = s3 / b0
-    d[i, k, m + U4] = s4 / b0
-    d[i, k, m + U5] = s5 / b0
-    d[i, k, m + U6] = s6 / b0
-    d[i, k, m + U7] = s7 / b0
+        u0 = fma(cb, d[i, k - j, m], u0)
+        u1 = fma(cb, d[i, k - j, m + U1], u1)
+        u2 = fma(cb, d[i, k - j, m + U2], u2)
+        u3 = fma(cb, d[i, k - j, m + U3], u3)
+        u4 = fma(cb, d[i, k - j, m + U4], u4)
+        u5 = fma(cb, d[i, k - j, m + U5], u5)
+        u6 = fma(cb, d[i, k - j, m + U6], u6)
+        u7 = fma(cb, d[i, k - j, m + U7], u7)
+    d[i, k, m] = (s0 + u0) / b0
+    d[i, k, m + U1] = (s1 + u1) / b0
+    d[i, k, m + U2] = (s2 + u2) / b0
+    d[i, k, m + U3] = (s3 + u3) / b0
+    d[i, k, m + U4] = (s4 + u4) / b0
+    d[i, k, m + U5] = (s5 + u5) / b0
+    d[i, k, m + U6] = (s6 + u6) / b0
+    d[i, k, m + U7] = (s7 + u7) / b0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def div_d4(c, d, m, i, a, b, k):
     b0 = c[b, 0]
-    s0 = d[a, k, m]
-    s1 = d[a, k, m + U1]
-    s2 = d[a, k, m + U2]
-    s3 = d[a, k, m + U3]
-    for j in range(k + 1):
+    w0 = -c[i, k]
+    s0 = fma(w0, d[b, 0, m], d[a, k, m])
+    s1 = fma(w0, d[b, 0, m + U1], d[a, k, m + U1])
+    s2 = fma(w0, d[b, 0, m + U2], d[a, k, m + U2])
+    s3 = fma(w0, d[b, 0, m + U3], d[a, k, m + U3])
+    u0 = 0.0
+    u1 = 0.0
+    u2 = 0.0
+    u3 = 0.0
+    for j in range(1, k + 1):
         cw = -c[i, k - j]
+        cb = -c[b, j]
         s0 = fma(cw, d[b, j, m], s0)
         s1 = fma(cw, d[b, j, m + U1], s1)
         s2 = fma(cw, d[b, j, m + U2], s2)
         s3 = fma(cw, d[b, j, m + U3], s3)
-    for j in range(1, k + 1):
-        cb = -c[b, j]
-        s0 = fma(cb, d[i, k - j, m], s0)
-        s1 = fma(cb, d[i, k - j, m + U1], s1)
-        s2 = fma(cb, d[i, k - j, m + U2], s2)
-        s3 = fma(cb, d[i, k - j, m + U3], s3)
-    d[i, k, m] = s0 / b0
-    d[i, k, m + U1] = s1 / b0
-    d[i, k, m + U2] = s2 / b0
-    d[i, k, m + U3] = s3 / b0
+        u0 = fma(cb, d[i, k - j, m], u0)
+        u1 = fma(cb, d[i, k - j, m + U1], u1)
+        u2 = fma(cb, d[i, k - j, m + U2], u2)
+        u3 = fma(cb, d[i, k - j, m + U3], u3)
+    d[i, k, m] = (s0 + u0) / b0
+    d[i, k, m + U1] = (s1 + u1) / b0
+    d[i, k, m + U2] = (s2 + u2) / b0
+    d[i, k, m + U3] = (s3 + u3) / b0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

@@ -343,16 +343,19 @@ _DUAL_TEMPLATES = {
         s@ = fma(ca, d[a, k - j, @], s@)
     d[i, k, @] = s@
 """),
+    # (the two sums in accumulators of their own, one loop: two independent chains
+    # of fma instead of one twice as long)
     "div_d": ("i, a, b", """
     b0 = c[b, 0]
-    s@ = d[a, k, @]
-    for j in range(k + 1):
-        cw = -c[i, k - j]
-        s@ = fma(cw, d[b, j, @], s@)
+    w0 = -c[i, k]
+    s@ = fma(w0, d[b, 0, @], d[a, k, @])
+    u@ = 0.0
     for j in range(1, k + 1):
+        cw = -c[i, k - j]
         cb = -c[b, j]
-        s@ = fma(cb, d[i, k - j, @], s@)
-    d[i, k, @] = s@ / b0
+        s@ = fma(cw, d[b, j, @], s@)
+        u@ = fma(cb, d[i, k - j, @], u@)
+    d[i, k, @] = (s@ + u@) / b0
 """),
     "div_const_d": ("i, a, b", """
     b0 = c[b, 0]
