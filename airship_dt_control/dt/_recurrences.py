@@ -12,7 +12,9 @@ hyperbolic tangent, arc tangents.
 ``d[i, k, m]`` holds the derivative of ``c[i, k]`` along seed direction m
 (forward-mode derivatives carried on the spectra), the directions padded with
 zero seeds to a multiple of ``LANES``. Each ``*_d`` recurrence is the exact
-derivative of its primal recurrence, runs after it at the same order (the
+derivative of its primal recurrence (the primal's derivative written out term by
+term, or, where that is cheaper, the chain rule on the series, equal to it in
+exact arithmetic: sine and cosine), runs after it at the same order (the
 derivatives never feed the primal spectra) and works on a group of adjacent
 directions with one accumulator per lane: the lanes are independent chains of
 the same arithmetic, which the compiler keeps in registers and packs into SIMD
@@ -31,7 +33,9 @@ import math
 import re
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.extending import intrinsic
 
 # mypy: ignore-errors
 
@@ -258,6 +262,29 @@ def choose_sign(value, current, locked):
     return current
 
 
+@intrinsic
+def fma(typingctx, a, b, s):
+    """a * b + s rounded once (``llvm.fma``), for the derivative recurrences.
+
+    Written out, not left to the compiler's contraction of ``a * b + s``: LLVM
+    contracts (or not) depending on how the SLP vectoriser packed the lanes,
+    so a lane's result would depend on the group width that computed it; the
+    intrinsic is the same single rounding in every lane, scalar or packed
+    (``llvm.fma.v4f64``), on any target (in software where there is no FMA
+    unit). One instruction instead of a multiplication and an addition."""
+    sig = types.float64(a, b, s)
+
+    def codegen(context, builder, signature, args):
+        vals = [context.cast(builder, v, t, types.float64)
+                for v, t in zip(args, signature.args, strict=True)]
+        f64 = ir.DoubleType()
+        fn = builder.module.declare_intrinsic("llvm.fma", [f64],
+                                              ir.FunctionType(f64, [f64, f64, f64]))
+        return builder.call(fn, vals)
+
+    return sig, codegen
+
+
 # --- derivative recurrences: templates of lane groups -------------------------------------
 #
 # Each ``*_d`` recurrence is written once below for one group of lanes, as the
@@ -271,8 +298,7 @@ def choose_sign(value, current, locked):
 # of 12): a convolution's primal factors are loaded once per term for every
 # lane of the group, its loop runs once per group instead of once per 4 lanes,
 # and the accumulators' add latency is hidden by the group's independent chains.
-# Each lane's arithmetic is the same in every width (and the same as the
-# primal recurrence's derivative written out term by term), so a direction's
+# Each lane's arithmetic is the same in every width, so a direction's
 # derivatives do not depend on the width that computed them.
 
 #: group widths, widest first; nd (a multiple of LANES) is covered greedily
@@ -296,40 +322,45 @@ _DUAL_TEMPLATES = {
     "scale_d": ("i, a, s", """
     cs = c[s, 0]
     ca = c[a, k]
-    x@ = d[a, k, @] * cs + ca * d[s, 0, @]
+    x@ = fma(ca, d[s, 0, @], d[a, k, @] * cs)
     d[i, k, @] = x@
 """),
     # --- products and quotients
     "mul_d": ("i, a, b", """
     s@ = 0.0
+    t@ = 0.0
     for j in range(k + 1):
         ca = c[a, k - j]
         cb = c[b, j]
-        s@ += d[a, k - j, @] * cb + ca * d[b, j, @]
-    d[i, k, @] = s@
+        s@ = fma(ca, d[b, j, @], s@)
+        t@ = fma(cb, d[a, k - j, @], t@)
+    d[i, k, @] = s@ + t@
 """),
     "square_d": ("i, a", """
     s@ = 0.0
     for j in range(k + 1):
         ca = 2.0 * c[a, j]
-        s@ += ca * d[a, k - j, @]
+        s@ = fma(ca, d[a, k - j, @], s@)
     d[i, k, @] = s@
 """),
+    # (the two sums in accumulators of their own, one loop: two independent chains
+    # of fma instead of one twice as long)
     "div_d": ("i, a, b", """
     b0 = c[b, 0]
-    s@ = d[a, k, @]
-    for j in range(k + 1):
-        cw = c[i, k - j]
-        s@ -= d[b, j, @] * cw
+    w0 = -c[i, k]
+    s@ = fma(w0, d[b, 0, @], d[a, k, @])
+    u@ = 0.0
     for j in range(1, k + 1):
-        cb = c[b, j]
-        s@ -= cb * d[i, k - j, @]
-    d[i, k, @] = s@ / b0
+        cw = -c[i, k - j]
+        cb = -c[b, j]
+        s@ = fma(cw, d[b, j, @], s@)
+        u@ = fma(cb, d[i, k - j, @], u@)
+    d[i, k, @] = (s@ + u@) / b0
 """),
     "div_const_d": ("i, a, b", """
     b0 = c[b, 0]
     w = c[i, k]
-    x@ = (d[a, k, @] - w * d[b, 0, @]) / b0
+    x@ = fma(-w, d[b, 0, @], d[a, k, @]) / b0
     d[i, k, @] = x@
 """),
     # --- algebraic functions
@@ -337,8 +368,8 @@ _DUAL_TEMPLATES = {
     w0 = c[i, 0]
     s@ = d[a, k, @]
     for j in range(1, k + 1):
-        cw = 2.0 * c[i, j]
-        s@ -= cw * d[i, k - j, @]
+        cw = -2.0 * c[i, j]
+        s@ = fma(cw, d[i, k - j, @], s@)
     d[i, k, @] = s@ / (2.0 * w0)
 """),
     "power_d": ("i, a, alpha", """
@@ -386,26 +417,23 @@ _DUAL_TEMPLATES = {
     d[i, k, @] = (d[a, k, @] - s@ / k - wk * d[a, 0, @]) / a0
 """),
     # --- trigonometric and hyperbolic
+    # by the chain rule, d sin(a) = cos(a) da and d cos(a) = -sin(a) da: one
+    # Cauchy product each with the argument's derivatives (which both share),
+    # half the arithmetic of differentiating the recurrence k s(k) = sum j a(j)
+    # co(k-j) term by term, and equal to it in exact arithmetic (the coefficients
+    # are those of sin and cos of the argument's series). At order 0 it is
+    # cos(a0) da0 and -(sin(a0) da0), as before.
     "sincos_d": ("s_row, c_row, a", """
-    if k == 0:
-        sn0 = c[s_row, 0]
-        cs0 = c[c_row, 0]
-        x@ = d[a, 0, @]
-        d[s_row, 0, @] = cs0 * x@
-        d[c_row, 0, @] = -sn0 * x@
-        return
     s@ = 0.0
-    for j in range(1, k + 1):
-        ja = j * c[a, j]
-        jcc = j * c[c_row, k - j]
-        s@ += d[a, j, @] * jcc + ja * d[c_row, k - j, @]
     q@ = 0.0
-    for j in range(1, k + 1):
-        ja = j * c[a, j]
-        jcs = j * c[s_row, k - j]
-        q@ -= d[a, j, @] * jcs + ja * d[s_row, k - j, @]
-    d[s_row, k, @] = s@ / k
-    d[c_row, k, @] = q@ / k
+    for j in range(k + 1):
+        cc = c[c_row, j]
+        cs = c[s_row, j]
+        x@ = d[a, k - j, @]
+        s@ = fma(cc, x@, s@)
+        q@ = fma(cs, x@, q@)
+    d[s_row, k, @] = s@
+    d[c_row, k, @] = -q@
 """),
     "tan_like_d": ("i, v, a, sgn", """
     if k == 0:
@@ -479,7 +507,7 @@ _DUAL_TEMPLATES = {
     s@ = 0.0
     for j in range(k + 1):
         ca = 2.0 * c[a, j]
-        s@ += ca * d[a, k - j, @]
+        s@ = fma(ca, d[a, k - j, @], s@)
     d[i, k, @] = s@ * sgn
 """),
     # x|x| = sgn x^2 when the dual of x^2 (row sq) is already computed at order
@@ -492,7 +520,9 @@ _DUAL_TEMPLATES = {
     x@ = d[f, k, @] * inv
     d[i, k + 1, @] = x@
 """),
-    # the derivatives of state s summed at h by Horner's rule (k: the order)
+    # the derivatives of state s summed at h by Horner's rule (k: the order); no
+    # fma: the arithmetic of the derivatives' dense output in _driver._propagate,
+    # so that a grid time at a step's end gives the step's Jacobian bit for bit
     "horner_d": ("xd, s, r, h", """
     a@ = d[r, k, @]
     for j in range(k - 1, -1, -1):
@@ -580,7 +610,7 @@ import numpy as np
 from numba import njit
 
 from airship_dt_control.dt._recurrences import (U1, U2, U3, U4, U5, U6, U7, U8, U9, U10,
-                                                U11)
+                                                U11, fma)
 '''
 
 
