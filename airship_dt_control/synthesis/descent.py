@@ -49,9 +49,9 @@ flight the mean backward force is at most tan 30 deg times the side pair's mean 
 0.16 kN; only a nose-up pitch raises it (about 0.13 kN a degree, the pendulum then
 trimming part of the moment). In light turbulence the program hands the ship over 2-40 m
 short of the set distance at up to 2.9 m/s (it has traded height for braking). Of 50
-light landings (session 6) the 20 that end inside the capture radius are all within
+light landings (session 6) the 18-20 that end inside the capture radius are all within
 5 m; the others end on a timed drop that meets the ground early (18), or are set down
-by a gust while they wait at the hover height (10), or end on the patience (2).
+by a gust while they wait at the hover height (10-12), or end on the patience (2).
 
 The sink reference (:func:`sink_reference`) times the touchdown. The ship follows the
 air's along-track motion, so it is not held over the point but caught as it passes:
