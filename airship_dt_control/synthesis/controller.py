@@ -382,8 +382,9 @@ class DTLandingController:
         #: the final descent's law; its plant (masses after the drop, the side pair's
         #: thrust) is also the sink guard's
         self.descent = self._make_descent(final)
-        #: the time the final descent took over before T_eff (the gear below
-        #: ``final_descent_height``) [s]; None while the program flies
+        #: the time the final descent took over before T_eff (:meth:`check_handover`:
+        #: the gear below ``final_descent_height``, or the pitch guard) [s]; None while
+        #: the program flies
         self._descent_from: float | None = None
 
     # -- the parts of one cycle ---------------------------------------------------------
@@ -461,8 +462,8 @@ class DTLandingController:
 
     def in_final_descent(self, t: float) -> bool:
         """True when the final descent flies the ship (``final_descent_rate`` > 0): after
-        T_eff, or from the cycle the lowest gear came below ``final_descent_height``
-        (:meth:`check_handover`)."""
+        T_eff, or from the cycle :meth:`check_handover` handed it over (the lowest gear
+        below ``final_descent_height``, or the pitch guard)."""
         if self.config.final_descent_rate <= 0.0:
             return False
         return (self._descent_from is not None and t >= self._descent_from) \
