@@ -47,7 +47,19 @@ does better on average: braking harder for a while lifts more than the weight (t
 ship climbs) and must be paid back with less lift later, so over any interval of level
 flight the mean backward force is at most tan 30 deg times the side pair's mean lift,
 0.16 kN; only a nose-up pitch raises it (about 0.13 kN a degree, the pendulum then
-trimming part of the moment). In light turbulence the program hands the ship over 2-40 m
+trimming part of the moment). The rear engine swivelled aft (0 deg, a pusher, lever
+-50..100 %) would push back with up to 1.8 kN, but then no engine trims the pitch: the
+pendulum (W z_G, about 7 kN m a degree) takes the drop's 26 kN m and the side pair's
+lift moment, about 5 deg nose up. Measured (session 7, branch ``exp-rear-pusher``,
+light seeds 0-23): 19 of 24 within 5 m (this law: 11), but the touchdown pitch was
+4.6-10.8 deg (limit 5) and 9 of 24 touched down above 0.5 m/s; in calm air 4.5 deg
+(target 2). Swivelling back to the pitch hold before the touchdown takes 18 s at
+5 deg/s, and the ship drifts off again (11 of 24 within 5 m, 7 within all limits). Also
+measured and dropped: the rear engine at 45 or 60 deg (its trim lift comes with a
+forward push the side pair cannot cancel: 3 and 4 of 24), and a three-axis allocation of
+both levers to the force and the pitch moment, the side swivel chosen on a grid (11 of
+24; the side swivel held below 30 deg for a horizontal thrust, the rear lifting alone:
+the sink is lost). In light turbulence the program hands the ship over 2-40 m
 short of the set distance at up to 2.9 m/s (it has traded height for braking). Of 50
 light landings (session 6) the 18-20 that end inside the capture radius are all within
 5 m; the others end on a timed drop that meets the ground early (18), or are set down
