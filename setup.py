@@ -33,6 +33,7 @@ setup(
             "player = airship_sim.ros.player_node:main",
             "bag_info = airship_sim.bag.info:main",
             "bag_plot = airship_sim.bag.plot:main",
+            "bag_recover = airship_sim.bag.recover:main",
             "airship_simulator = airship_sim.ros.simulator_node:main",
             "airship_controller = airship_dt_control.ros.controller_node:main",
             "run_landing = airship_dt_control.ros.run_landing:main",

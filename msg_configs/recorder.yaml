@@ -12,5 +12,7 @@ recorder:
     queue_depth: 1000             # subscription history depth (keep last), 1 .. 100000
     max_backlog: 1000000          # writer queue bound; beyond it messages count as dropped
     compression: zstd             # MCAP chunk compression: zstd | none
+    chunk_size_kib: 1024          # MCAP chunk size, 1 .. 1048576: what a crash loses at most
+                                  # (bag_recover finishes the rest)
     drain_quiet_s: 0.3            # [s] at shutdown, stop draining after this long quiet
     drain_timeout_s: 3.0          # [s] at shutdown, drain at most this long

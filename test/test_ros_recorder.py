@@ -83,3 +83,65 @@ def test_recorder_records_every_message_and_exits_cleanly(tmp_path: Path) -> Non
                 words.append(msg.data)
     assert sorted(xs) == [float(i) for i in range(N)]
     assert sorted(int(w) for w in words) == list(range(N))
+
+
+def test_a_killed_recorder_leaves_a_bag_that_bag_recover_finishes(tmp_path: Path) -> None:
+    """SIGKILL: no shutdown drain, no summary, no metadata.yaml. ``bag_recover`` must give
+    back every message up to the chunk the writer was filling, in order, unaltered."""
+    import signal
+    import subprocess
+    import sys
+
+    from rclpy.duration import Duration
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from std_msgs.msg import String
+
+    n = 3000
+    domain = domain_id()
+    with in_process_ros(domain) as ros:
+        node = ros.node("test_publisher")
+        pub = node.create_publisher(String, "/test/text",
+                                    QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+        proc = start_module(
+            "airship_sim.ros.recorder_node",
+            ["-p", f"output_dir:={tmp_path}", "-p", "run_name:=killed",
+             "-p", "discovery_period_s:=0.05", "-p", "chunk_size_kib:=4",
+             "-p", "compression:=none"],
+            domain,
+        )
+        partial = tmp_path / "killed" / "killed_0.mcap.partial"
+        try:
+            assert wait_for(lambda: pub.get_subscription_count() > 0, 20.0), \
+                "the recorder did not subscribe"
+            for i in range(n):
+                pub.publish(String(data=f"{i:06d}"))
+                if i % 10 == 9:  # about 1 kHz, as in the test above
+                    time.sleep(0.01)
+            assert pub.wait_for_all_acked(Duration(seconds=5.0))
+            sizes: list[int] = []
+
+            def settled() -> bool:  # the writer thread has written what it will write
+                sizes.append(partial.stat().st_size if partial.exists() else 0)
+                return len(sizes) > 5 and sizes[-1] == sizes[-6] > 0
+            assert wait_for(settled, 10.0, period=0.05)
+        finally:
+            proc.send_signal(signal.SIGKILL)
+            proc.communicate(timeout=20)
+    assert proc.returncode == -signal.SIGKILL
+    assert sorted(p.name for p in (tmp_path / "killed").iterdir()) == ["killed_0.mcap.partial"]
+
+    done = subprocess.run([sys.executable, "-m", "airship_sim.bag.recover",
+                           str(tmp_path / "killed")], text=True, capture_output=True,
+                          timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("recovered ")
+    reader = BagReader(tmp_path / "killed")
+    words = [m.data for m in reader.messages(["/test/text"])]
+    from rosbags.typesys import Stores, get_typestore
+
+    store = get_typestore(Stores.ROS2_JAZZY)
+    got = [store.deserialize_cdr(raw, "std_msgs/msg/String").data for raw in words]
+    # a 4 KiB chunk holds about a hundred of these messages: at most that is lost
+    assert n - 200 <= len(got) <= n
+    assert got == [f"{i:06d}" for i in range(len(got))]
+    assert reader.topics["/test/text"].message_count == len(got)

@@ -60,7 +60,8 @@ def resolve_bag_path(path: str | os.PathLike[str]) -> Path:
         raise BagNotFoundError(msg)
     if not (p / METADATA_FILE).is_file():
         if any(x.name.endswith(PARTIAL_SUFFIX) for x in p.iterdir()):
-            msg = f"bag {str(path)!r} is incomplete (recording interrupted: no {METADATA_FILE})"
+            msg = (f"bag {str(path)!r} is incomplete (recording interrupted: no {METADATA_FILE});"
+                   f" bag_recover {str(path)!r} finishes it")
         else:
             msg = f"bag {str(path)!r} has no {METADATA_FILE}; not a rosbag2 bag folder"
         raise BagNotFoundError(msg)

@@ -9,7 +9,8 @@ Layout written (what ``ros2 bag info/play``, Foxglove and rosbags read)::
 
 While recording, the MCAP file is ``<run>_0.mcap.partial``; ``close()`` finishes it (summary
 with statistics), syncs it, renames it, then writes metadata.yaml. A bag folder without
-metadata.yaml is an interrupted recording and readers refuse it. Messages are written as given:
+metadata.yaml is an interrupted recording: readers refuse it, ``bag_recover`` finishes it
+(:mod:`airship_sim.bag.recover`). Messages are written as given:
 raw CDR bytes, never re-serialised; ``log_time`` is the receive time in nanoseconds.
 No rclpy.
 """

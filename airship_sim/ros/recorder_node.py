@@ -107,6 +107,9 @@ class RecorderNode(Node):
             integer_range=_int_range(100, 100000000), read_only=True))
         self.declare_parameter("compression", "zstd", ParameterDescriptor(
             description="MCAP chunk compression: zstd or none", read_only=True))
+        self.declare_parameter("chunk_size_kib", 1024, ParameterDescriptor(
+            description="MCAP chunk size [KiB]: at most what a crash loses (bag_recover)",
+            integer_range=_int_range(1, 1048576), read_only=True))
         self.declare_parameter("drain_quiet_s", 0.3, ParameterDescriptor(
             description="at shutdown, stop after no message arrived for this long [s]",
             floating_point_range=_float_range(0.0, 10.0)))
@@ -121,7 +124,8 @@ class RecorderNode(Node):
         self._exclude = set(p("exclude_topics").value)
         self._depth = int(p("queue_depth").value)
         try:
-            self.writer = BagWriter(out_dir / run, compression=p("compression").value)
+            self.writer = BagWriter(out_dir / run, compression=p("compression").value,
+                                    chunk_size=1024 * int(p("chunk_size_kib").value))
             self.writer.open()
         except BagError as exc:
             raise ConfigError(str(exc)) from None

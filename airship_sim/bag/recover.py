@@ -1,0 +1,162 @@
+"""Finish an interrupted recording: a bag folder whose MCAP file is still ``.partial``.
+
+A recorder that is killed (power loss, ``kill -9``, a crash) leaves its bag folder with
+``<run>_0.mcap.partial`` and no metadata.yaml (:mod:`airship_sim.bag.writer`); readers
+refuse such a folder. :func:`recover_bag` reads the partial file as a stream, record by
+record, up to the first record that is cut off or fails its CRC (the MCAP writer writes
+a chunk whole, so a crash loses the chunk it was filling, at most ``chunk_size`` bytes
+of messages), and writes what it read as a complete bag in the same folder: the
+finished ``<run>_0.mcap`` (summary, statistics) and metadata.yaml, with the topics'
+types, QoS profiles and type hashes taken from the partial file's channels.
+
+Nothing is lost on the way: the new bag is written in full in a hidden folder beside
+the bag, moved in, and only then is the partial file removed. A failure leaves the
+bag folder as it was. ``custom_data`` of metadata.yaml records the recovery
+(``recovered_from``, ``recovered_messages``, ``recovered_unreadable_bytes``).
+
+CLI: ``bag_recover BAG`` (exit 0, or 2 with one error line on bad input).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import struct
+import sys
+import zlib
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import zstandard
+from mcap.exceptions import McapError
+from mcap.records import Channel, Message, Schema
+from mcap.stream_reader import CRCValidationError, StreamReader
+
+from .errors import BagError, BagExistsError, BagFormatError, BagNotFoundError
+from .qos import parse_qos_list
+from .writer import METADATA_FILE, PARTIAL_SUFFIX, BagWriter, _fsync_dir
+
+__all__ = ["RecoveryReport", "main", "recover_bag"]
+
+#: what a cut-off or corrupt record raises while the partial file is streamed
+_TRUNCATION_ERRORS = (McapError, CRCValidationError, EOFError, ValueError, struct.error,
+                      zlib.error, zstandard.ZstdError)
+
+
+@dataclass(frozen=True)
+class RecoveryReport:
+    """What :func:`recover_bag` did: the bag folder, messages and topics written, and the
+    bytes at the end of the partial file that could not be read (the cut-off chunk)."""
+
+    path: Path
+    message_count: int
+    topic_count: int
+    unreadable_bytes: int
+
+
+def _partial_file(folder: Path) -> Path:
+    if not folder.is_dir():
+        msg = f"bag {str(folder)!r} is not a bag folder"
+        raise BagNotFoundError(msg)
+    if (folder / METADATA_FILE).exists():
+        msg = f"bag {str(folder)!r} is complete ({METADATA_FILE} exists); nothing to recover"
+        raise BagExistsError(msg)
+    partial = folder / f"{folder.name}_0.mcap{PARTIAL_SUFFIX}"
+    if not partial.is_file():
+        msg = f"bag {str(folder)!r} has no {partial.name} to recover"
+        raise BagNotFoundError(msg)
+    if (folder / f"{folder.name}_0.mcap").exists():
+        msg = f"bag {str(folder)!r} has both {partial.name} and a finished MCAP file; " \
+              "remove the one that is not wanted"
+        raise BagExistsError(msg)
+    return partial
+
+
+def recover_bag(path: str | os.PathLike[str]) -> RecoveryReport:
+    """Finish the interrupted recording in bag folder ``path`` (module docstring).
+
+    Raises BagNotFoundError (no such folder, or no partial file), BagExistsError (the
+    bag is already complete) or BagFormatError (the partial file holds no MCAP header);
+    in every case the folder is left as it was.
+    """
+    folder = Path(path)
+    partial = _partial_file(folder)
+    size = partial.stat().st_size
+    work = folder.parent / f".{folder.name}.recovering"
+    if work.exists():
+        shutil.rmtree(work)  # left by an earlier recovery that was itself interrupted
+    schemas: dict[int, str] = {}
+    channels: dict[int, str] = {}
+    count = 0
+    good_end = 0
+    try:
+        with open(partial, "rb") as src:
+            writer = BagWriter(work / folder.name, custom_data={
+                "recovered_from": partial.name})
+            writer.open()
+            try:
+                records = StreamReader(src, validate_crcs=True).records
+                try:
+                    for record in records:
+                        if isinstance(record, Schema):
+                            schemas[record.id] = record.name
+                        elif isinstance(record, Channel):
+                            msgtype = schemas.get(record.schema_id)
+                            if msgtype is None:
+                                msg = (f"{partial}: channel {record.topic!r} names schema "
+                                       f"{record.schema_id}, which comes before it nowhere")
+                                raise BagFormatError(msg)
+                            meta = record.metadata
+                            writer.add_topic(
+                                record.topic, msgtype,
+                                qos=parse_qos_list(meta.get("offered_qos_profiles", "")),
+                                topic_type_hash=meta.get("topic_type_hash", ""))
+                            channels[record.id] = record.topic
+                        elif isinstance(record, Message) and record.channel_id in channels:
+                            writer.write(channels[record.channel_id], record.data,
+                                         record.log_time, record.publish_time)
+                            count += 1
+                        good_end = src.tell()
+                except _TRUNCATION_ERRORS as exc:
+                    if good_end == 0:
+                        msg = f"{partial} is not an MCAP file: {exc}"
+                        raise BagFormatError(msg) from None
+                writer.custom_data["recovered_messages"] = str(count)
+                writer.custom_data["recovered_unreadable_bytes"] = str(max(size - good_end, 0))
+                writer.close()
+            except BaseException:
+                writer.abort()
+                raise
+        # move the finished bag in; only then remove the partial file
+        done = work / folder.name
+        os.replace(done / f"{folder.name}_0.mcap", folder / f"{folder.name}_0.mcap")
+        os.replace(done / METADATA_FILE, folder / METADATA_FILE)
+        _fsync_dir(folder)
+        partial.unlink()
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return RecoveryReport(path=folder, message_count=count, topic_count=len(channels),
+                          unreadable_bytes=max(size - good_end, 0))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """CLI: ``bag_recover BAG``. Exit 0, or 2 with one error line on bad input."""
+    parser = argparse.ArgumentParser(
+        prog="bag_recover",
+        description="Finish an interrupted rosbag2 recording (<run>_0.mcap.partial).")
+    parser.add_argument("bag", type=Path, help="the bag folder of the interrupted recording")
+    args = parser.parse_args(argv)
+    try:
+        rep = recover_bag(args.bag)
+    except (BagError, OSError) as exc:
+        print(f"bag_recover: error: {exc}", file=sys.stderr)
+        return 2
+    print(f"recovered {rep.message_count} messages on {rep.topic_count} topics into "
+          f"{rep.path} ({rep.unreadable_bytes} bytes at the end unreadable)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
