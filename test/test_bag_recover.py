@@ -137,3 +137,26 @@ def test_bad_input_names_the_bag_and_changes_nothing(tmp_path: Path,
     interrupted_bag(again)
     assert main([str(again)]) == 0
     assert "recovered" in capsys.readouterr().out
+
+
+def test_a_type_this_machine_does_not_know_is_kept_as_recorded(tmp_path: Path) -> None:
+    from mcap.reader import make_reader
+
+    folder = tmp_path / "custom"
+    w = BagWriter(folder, chunk_size=1024, compression="none")
+    w.open()
+    w.add_topic("/lab/thing", "lab_msgs/msg/Thing", schema="int32 a\nfloat64 b\n",
+                topic_type_hash="RIHS01_" + "0" * 64)
+    for i in range(200):
+        w.write("/lab/thing", struct.pack("<4xid", i, 0.5 * i), 10 + i)
+    w.abort()
+    recover_bag(folder)
+    with BagReader(folder) as r:
+        assert r.topics["/lab/thing"].msgtype == "lab_msgs/msg/Thing"
+        assert r.topics["/lab/thing"].type_hash == "RIHS01_" + "0" * 64
+        n = r.message_count
+    assert n > 100
+    with open(folder / "custom_0.mcap", "rb") as f:
+        schema = next(iter(make_reader(f).get_summary().schemas.values()))  # type: ignore[union-attr]
+    assert schema.name == "lab_msgs/msg/Thing"
+    assert schema.data == b"int32 a\nfloat64 b\n"

@@ -7,7 +7,8 @@ record, up to the first record that is cut off or fails its CRC (the MCAP writer
 a chunk whole, so a crash loses the chunk it was filling, at most ``chunk_size`` bytes
 of messages), and writes what it read as a complete bag in the same folder: the
 finished ``<run>_0.mcap`` (summary, statistics) and metadata.yaml, with the topics'
-types, QoS profiles and type hashes taken from the partial file's channels.
+types, schemas, QoS profiles and type hashes taken from the partial file's records (a
+type this machine has no definition of is kept as recorded).
 
 Nothing is lost on the way: the new bag is written in full in a hidden folder beside
 the bag, moved in, and only then is the partial file removed. A failure leaves the
@@ -87,7 +88,7 @@ def recover_bag(path: str | os.PathLike[str]) -> RecoveryReport:
     work = folder.parent / f".{folder.name}.recovering"
     if work.exists():
         shutil.rmtree(work)  # left by an earlier recovery that was itself interrupted
-    schemas: dict[int, str] = {}
+    schemas: dict[int, tuple[str, str]] = {}  # id: (type, ros2msg text)
     channels: dict[int, str] = {}
     count = 0
     good_end = 0
@@ -101,16 +102,17 @@ def recover_bag(path: str | os.PathLike[str]) -> RecoveryReport:
                 try:
                     for record in records:
                         if isinstance(record, Schema):
-                            schemas[record.id] = record.name
+                            schemas[record.id] = (record.name,
+                                                  record.data.decode("utf-8", "replace"))
                         elif isinstance(record, Channel):
-                            msgtype = schemas.get(record.schema_id)
-                            if msgtype is None:
+                            schema = schemas.get(record.schema_id)
+                            if schema is None:
                                 msg = (f"{partial}: channel {record.topic!r} names schema "
                                        f"{record.schema_id}, which comes before it nowhere")
                                 raise BagFormatError(msg)
                             meta = record.metadata
                             writer.add_topic(
-                                record.topic, msgtype,
+                                record.topic, schema[0], schema=schema[1],
                                 qos=parse_qos_list(meta.get("offered_qos_profiles", "")),
                                 topic_type_hash=meta.get("topic_type_hash", ""))
                             channels[record.id] = record.topic

@@ -182,10 +182,12 @@ class BagWriter:
         qos: Sequence[QosProfile] = (),
         topic_type_hash: str | None = None,
         serialization_format: str = "cdr",
+        schema: str | None = None,
     ) -> TopicSpec:
         """Register a topic (one MCAP channel); its type's schema is added once per type.
 
-        ``topic_type_hash`` defaults to the RIHS01 hash from the installed .json (or '').
+        ``topic_type_hash`` defaults to the RIHS01 hash from the installed .json (or '');
+        ``schema`` (the ros2msg text) to the installed definitions of ``msgtype``.
         """
         msgtype = normalize_type(msgtype)
         if not name.startswith("/"):
@@ -199,7 +201,7 @@ class BagWriter:
                 topic_type_hash = type_hash(msgtype)
             except BagError:
                 topic_type_hash = ""
-        text = schema_text(msgtype)  # before the lock: reads files
+        text = schema if schema is not None else schema_text(msgtype)  # reads files
         with self._lock:
             mcap = self._require_open()
             if name in self._topics:
