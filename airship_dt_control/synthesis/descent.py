@@ -42,12 +42,22 @@ This is also why the along-track hold is weak: after the drop the level ship is
 W_h = 0.98 kN heavy and the rear engine carries 0.71 kN of it for the trim, so the
 side pair's thrust line holds about 0.27 kN of lift; tilted to its 120 deg limit it
 pushes back with 0.16 kN, while a lull of 2 m/s in 20 s pushes the ship forward with
-about (rho V + A11) du/dt = 1.1 kN (Froude-Krylov and added mass of the air). No law
-does better on average: braking harder for a while lifts more than the weight (the
-ship climbs) and must be paid back with less lift later, so over any interval of level
-flight the mean backward force is at most tan 30 deg times the side pair's mean lift,
-0.16 kN; only a nose-up pitch raises it (about 0.13 kN a degree, the pendulum then
-trimming part of the moment). The rear engine swivelled aft (0 deg, a pusher, lever
+about (rho V + A11) du/dt = 1.1 kN (Froude-Krylov and added mass of the air). At level
+pitch, with the rear engine trimming, no law does better on average: braking harder for
+a while lifts more than the weight (the ship climbs) and must be paid back with less
+lift later, so the mean backward force is at most tan 30 deg times the side pair's mean
+lift, 0.16 kN; a nose-up pitch raises it by about 0.13 kN a degree.
+
+The bound is one of level pitch, not of the ship. Reversed at a low swivel the side
+pair pushes back with up to 3.6 kN and no lift; if the rear engine then carries the
+whole heaviness, the ship hangs nose down (the tail lift's moment exceeds the drop's)
+and a static balance of forces and moments allows about 0.3-0.5 kN of steady braking
+at 2 deg nose down and 2.5 kN at 3 deg. What keeps a law from it is dynamics:
+the side swivel needs 18 s at 5 deg/s between lifting (90 deg) and braking (0 deg),
+and heave through the tail lift is non-minimum-phase at the car gear: a tail force F
+lifts the CG by F / (m + A33) = 5.2e-5 m/s^2 per N but turns the nose down by
+x_car x_rear F / (I + A55) = 9.0e-5 m/s^2 per N, so the car gear first drops. The rear
+engine swivelled aft (0 deg, a pusher, lever
 -50..100 %) would push back with up to 1.8 kN, but then no engine trims the pitch: the
 pendulum (W z_G, about 7 kN m a degree) takes the drop's 26 kN m and the side pair's
 lift moment, about 5 deg nose up. Measured (session 7, branch ``exp-rear-pusher``,
