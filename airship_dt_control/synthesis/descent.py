@@ -68,8 +68,9 @@ light seeds 0-23): 19 of 24 within 5 m (this law: 11), but the touchdown pitch w
 measured and dropped: the rear engine at 45 or 60 deg (its trim lift comes with a
 forward push the side pair cannot cancel: 3 and 4 of 24), and a three-axis allocation of
 both levers to the force and the pitch moment, the side swivel chosen on a grid (11 of
-24; the side swivel held below 30 deg for a horizontal thrust, the rear lifting alone:
-the sink is lost). In light turbulence the program hands the ship over 2-40 m
+24; with a +-2.5 deg dead band on the pitch hold, so that it may hang nose down to
+brake: 9 of 24; the side swivel held below 30 deg for a horizontal thrust, the rear
+lifting alone: the sink is lost). In light turbulence the program hands the ship over 2-40 m
 short of the set distance at up to 2.9 m/s (it has traded height for braking). Of 50
 light landings (session 6) the 18-20 that end inside the capture radius are all within
 5 m; the others end on a timed drop that meets the ground early (18), or are set down
