@@ -43,6 +43,7 @@ from typing import Any
 
 import numpy as np
 
+from airship_dt_control.modes import FINAL_DESCENT
 from airship_sim.errors import ConfigError
 from airship_sim.scenario import Scenario, load_scenario, scenario_dir
 
@@ -80,8 +81,6 @@ class CampaignConfig:
     gust_penetration: str | None = None
 
 
-#: the mode of the cycles that the final descent flies (both controllers' reports)
-FINAL_DESCENT = "FINAL_DESCENT"
 
 @dataclass
 class RunResult:

@@ -11,6 +11,7 @@ import time
 
 import numpy as np
 
+from airship_dt_control import modes
 from airship_dt_control.synthesis import DTLandingController
 from airship_sim.scenario import load_scenario
 from airship_sim.simulation import simulate
@@ -26,10 +27,10 @@ def bench_controller() -> dict[str, float]:
     wall = time.perf_counter() - t0
     # the solves: the first, cold cycle is reported apart; the final descent's cycles
     # (the last metres, flown by feedback) solve nothing
-    reps = [r for r in ctl.reports[1:] if r.mode != "FINAL_DESCENT"]
+    reps = [r for r in ctl.reports[1:] if r.mode != modes.FINAL_DESCENT]
     ms = np.array([r.solve_ms for r in reps])
     # one Jacobian in propagations: a late cycle's evaluation with and without duals
-    rep = next(r for r in ctl.reports if r.time >= 100.0 and r.mode != "HOLD")
+    rep = next(r for r in ctl.reports if r.time >= 100.0 and r.mode != modes.HOLD)
     i = int(np.argmin(np.abs(res.t - rep.time)))
     state = res.states[i]
     t_eff = ctl.landing_time(rep.time)

@@ -29,6 +29,8 @@ from typing import Any
 
 import numpy as np
 
+from airship_dt_control import modes
+from airship_dt_control.modes import NOMINAL_MODES
 from airship_sim.ros.messages import COMMAND_NAMES, OK, WARN, ActuatorCommand
 from airship_sim.scenario import Scenario
 from airship_sim.simulation import ControlInfo
@@ -39,12 +41,6 @@ __all__ = ["ControllerAdapter", "CycleResult", "build_controller", "command_from
 
 KINDS = ("dt", "baseline")
 
-#: the cycle modes of a landing that goes as designed: the DT controller's solved,
-#: tracking, program, terminal-hold and final-descent cycles and the baseline's phases
-#: (every nominal landing ends in ``FINAL_DESCENT``). Any other mode (``NOT_CONVERGED``,
-#: ``HOLD``, ``FORCED_FAILURE`` or one this list does not know) is worth a warning.
-NOMINAL_MODES = frozenset({"OK", "SOLVED", "TRACKING", "PROGRAM", "TERMINAL_HOLD",
-                           "FINAL_DESCENT", "APPROACH", "HOVER"})
 
 
 def build_controller(kind: str, scenario: Scenario) -> Any:
@@ -126,7 +122,7 @@ class CycleResult:
 
     command: ActuatorCommand
     values: dict[str, Any] = field(default_factory=dict)
-    mode: str = "OK"
+    mode: str = modes.OK
     cycle_ms: float = 0.0
     path: Any = None
 
@@ -183,10 +179,10 @@ class ControllerAdapter:
         if report is not None and not fresh:
             # no solve this cycle: the controller's phase when it tells one
             phase = getattr(c, "phase", None)
-            values: dict[str, Any] = {"mode": phase(t) if callable(phase) else "PROGRAM"}
+            values: dict[str, Any] = {"mode": phase(t) if callable(phase) else modes.PROGRAM}
         else:
             values = _report_values(report)
-        mode = str(values.get("mode", "OK"))
+        mode = str(values.get("mode", modes.OK))
         path = getattr(report, "path", None)
         if path is not None and len(path) == 0:
             path = None

@@ -47,6 +47,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from airship_dt_control import modes
 from airship_sim.atmosphere import STANDARD_GRAVITY, isa_density
 from airship_sim.config import load_dataclass, quantity
 from airship_sim.dynamics import STATE_NAMES
@@ -301,8 +302,8 @@ class ReferencePath:
         """``APPROACH`` (both quintics), ``HOVER`` (over the target, altitude quintic) or
         ``FINAL_DESCENT``."""
         if t >= self.t_final:
-            return "FINAL_DESCENT"
-        return "HOVER" if t >= self.t_along else "APPROACH"
+            return modes.FINAL_DESCENT
+        return modes.HOVER if t >= self.t_along else modes.APPROACH
 
 
 # --- the controller -----------------------------------------------------------------------

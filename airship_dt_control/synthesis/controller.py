@@ -77,6 +77,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from airship_dt_control import modes
 from airship_sim import dynamics as dyn
 from airship_sim.atmosphere import STANDARD_GRAVITY, isa_density
 from airship_sim.config import integer, load_dataclass, quantity
@@ -457,8 +458,8 @@ class DTLandingController:
         ``terminal_hold`` seconds, the program as it stands) or ``PROGRAM`` (the current
         program between solves)."""
         if self.in_final_descent(t):
-            return "FINAL_DESCENT"
-        return "TERMINAL_HOLD" if self.in_hold(t) else "PROGRAM"
+            return modes.FINAL_DESCENT
+        return modes.TERMINAL_HOLD if self.in_hold(t) else modes.PROGRAM
 
     def in_final_descent(self, t: float) -> bool:
         """True when the final descent flies the ship (``final_descent_rate`` > 0): after
@@ -838,7 +839,7 @@ class DTLandingController:
         first = self.a is None or self._replan
         self._replan = False
         a0 = self._initial_guess(x) if first or self.a is None else self.a
-        mode = "SOLVED"
+        mode = modes.SOLVED
         message = ""
         try:
             if self._cycle in self.force_failure_at:
@@ -856,15 +857,15 @@ class DTLandingController:
                 raise FloatingPointError(ev.message or "planning failed")
             if rti:
                 # the residual is the one the step corrects (at the previous program)
-                mode = "TRACKING" if s_norm <= cfg.tracking_tol else "NOT_CONVERGED"
+                mode = modes.TRACKING if s_norm <= cfg.tracking_tol else modes.NOT_CONVERGED
             elif s_norm > cfg.constraint_tol or opt > cfg.optimality_tol:
-                mode = "NOT_CONVERGED"
+                mode = modes.NOT_CONVERGED
             self.a = a
             if s_norm < 1.0:
                 self.last_good = a.copy()
             cost = ev.cost
         except (FloatingPointError, ValueError, np.linalg.LinAlgError) as exc:
-            mode = "FORCED_FAILURE" if "forced" in str(exc) else "HOLD"
+            mode = modes.FORCED_FAILURE if "forced" in str(exc) else modes.HOLD
             message = str(exc)
             a = self.last_good if self.last_good is not None else a0
             iters, n_eval, s_norm, opt, cost = 0, 0, math.inf, math.inf, math.inf
@@ -876,7 +877,7 @@ class DTLandingController:
                              program=np.array(a, dtype=float))
         self.last_report = report
         self.reports.append(report)
-        self.a = a if self.a is None or mode != "HOLD" else self.a
+        self.a = a if self.a is None or mode != modes.HOLD else self.a
         return self.program_commands(t, x) if np.all(np.isfinite(a)) else self._hold()
 
     def _descent_cycle(self, t: float, x: FloatArray) -> dict[str, float]:
@@ -887,7 +888,7 @@ class DTLandingController:
         out = self.final_descent(t, x)
         law = self.descent
         t_eff = self.landing_time(t)
-        report = CycleReport(time=t, mode="FINAL_DESCENT", iterations=0,
+        report = CycleReport(time=t, mode=modes.FINAL_DESCENT, iterations=0,
                              solve_ms=(time.perf_counter() - t0) * 1e3,
                              constraint_norm=math.nan, optimality_norm=math.nan,
                              time_to_go=t_eff - t, landing_time=t_eff, cost=math.nan,
