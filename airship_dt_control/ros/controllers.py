@@ -42,7 +42,6 @@ __all__ = ["ControllerAdapter", "CycleResult", "build_controller", "command_from
 KINDS = ("dt", "baseline")
 
 
-
 def build_controller(kind: str, scenario: Scenario) -> Any:
     """The controller object for ``kind`` (see the module docstring); ValueError if unknown."""
     if kind == "dt":
@@ -79,7 +78,7 @@ def build_controller(kind: str, scenario: Scenario) -> Any:
 
 def mode_level(mode: str) -> int:
     """The diagnostic level (:data:`airship_sim.ros.messages.OK` or ``WARN``) of a
-    cycle's mode: OK for the :data:`NOMINAL_MODES`, WARN for any other."""
+    cycle's mode: OK for :data:`airship_dt_control.modes.NOMINAL_MODES`, WARN for any other."""
     return OK if mode in NOMINAL_MODES else WARN
 
 
