@@ -432,9 +432,9 @@ class WindModel:
         self._hull = bool(tc.hull_stations)
         d_max = float(np.max(self._delay)) if self._hull else 0.0
         self._j0 = math.ceil(d_max / (tc.min_airspeed_mps * self._ts)) + 1 if d_max > 0 else 0
-        self._buf = np.zeros((2, 0))  # the samples again, as an array (hull stations)
-        self._su: list[float] = []  # turbulence samples at t0 + j T_s
-        self._sw: list[float] = []
+        # the turbulence samples (u_g, w_g) [m/s] at t0 + (j - j0) T_s, j < _n
+        self._buf = np.zeros((2, 0))
+        self._n = 0
         # tick-boundary knots
         self._kt: list[float] = []
         self._ku_t: list[float] = []
@@ -454,44 +454,42 @@ class WindModel:
                 w += v
         return u, w
 
+    def _sample_to(self, n: int, h: float, V: float) -> None:
+        """Draw turbulence samples until there are n (the generator at altitude h [m],
+        airspeed V [m/s])."""
+        if self._n >= n:
+            return
+        if self._buf.shape[1] < n:
+            grown = np.zeros((2, max(n, 2 * self._buf.shape[1])))
+            grown[:, :self._n] = self._buf[:, :self._n]
+            self._buf = grown
+        while self._n < n:
+            self._buf[0, self._n], self._buf[1, self._n] = self._turb.step(h, V)
+            self._n += 1
+
     def _turbulence(self, t: float, h: float, V: float) -> tuple[float, float]:
         assert self._t0 is not None
         if self._hull:
             return self._hull_mean(t, h, V)
         s = (t - self._t0) / self._ts
         j = max(math.floor(s), 0)
-        while len(self._su) < j + 2:
-            u, w = self._turb.step(h, V)
-            self._su.append(u)
-            self._sw.append(w)
+        self._sample_to(j + 2, h, V)
+        u0, w0 = float(self._buf[0, j]), float(self._buf[1, j])
         f = s - j
         if f <= 0.0:
-            return self._su[j], self._sw[j]
-        return (
-            self._su[j] + f * (self._su[j + 1] - self._su[j]),
-            self._sw[j] + f * (self._sw[j + 1] - self._sw[j]),
-        )
+            return u0, w0
+        u1, w1 = float(self._buf[0, j + 1]), float(self._buf[1, j + 1])
+        return u0 + f * (u1 - u0), w0 + f * (w1 - w0)
 
     def _hull_mean(self, t: float, h: float, V: float) -> tuple[float, float]:
         """The station-weighted mean of the leading station's series at t (frozen field
         carried past the hull at max(V, V_min))."""
         assert self._t0 is not None
         s_now = (t - self._t0) / self._ts + self._j0
-        need = max(math.floor(s_now), 0) + 2
-        if len(self._su) < need:
-            if self._buf.shape[1] < need:
-                grown = np.zeros((2, max(need, 2 * self._buf.shape[1])))
-                grown[:, :len(self._su)] = self._buf[:, :len(self._su)]
-                self._buf = grown
-            while len(self._su) < need:
-                u, w = self._turb.step(h, V)
-                self._buf[0, len(self._su)] = u
-                self._buf[1, len(self._su)] = w
-                self._su.append(u)
-                self._sw.append(w)
+        self._sample_to(max(math.floor(s_now), 0) + 2, h, V)
         v_eff = max(V, self.config.turbulence.min_airspeed_mps)
         s = np.maximum(s_now - self._delay / (v_eff * self._ts), 0.0)
-        j = np.minimum(np.floor(s).astype(np.int64), len(self._su) - 2)
+        j = np.minimum(np.floor(s).astype(np.int64), self._n - 2)
         f = s - j
         seen = self._buf[:, j] + f * (self._buf[:, j + 1] - self._buf[:, j])
         mean = seen @ self._weight
@@ -646,10 +644,10 @@ class WindModel:
     def turbulence_samples(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Raw Dryden samples on the generator grid: (t [s], u_g [m/s], w_g [m/s]); with
         hull stations the leading station's series, its history before t0 included."""
-        n = len(self._su)
+        n = self._n
         t0 = 0.0 if self._t0 is None else self._t0
         return (
             t0 + self._ts * (np.arange(n, dtype=float) - self._j0),
-            np.array(self._su, dtype=float),
-            np.array(self._sw, dtype=float),
+            self._buf[0, :n].copy(),
+            self._buf[1, :n].copy(),
         )
