@@ -126,7 +126,7 @@ def _dt_run(v: _Vehicle, tol: float, repeats: int) -> dict[str, Any]:
     n_int = k.n_integrated
     x = np.zeros(n_int)
     args = dict(c=ta._c, d=ta._d, xd=ta._xd, dparams=np.zeros((k.n_params, 1)),
-                sw=ta._sw, lock=ta._lock, ev_last=ta._ev_last, tc=ta._tc, tcd=ta._tcd,
+                sw=ta._sw, lock=ta._lock, ev_last=ta._ev_last, tc=ta._tc,
                 ev_dt=ta._ev_dt)
     ev_bi, ev_bt = np.zeros(16, dtype=np.int64), np.zeros(16)
     grid, gout, gdout = np.zeros(0), np.zeros((0, n_int)), np.zeros((0, n_int, 1))
@@ -139,7 +139,7 @@ def _dt_run(v: _Vehicle, tol: float, repeats: int) -> dict[str, Any]:
         k.module._propagate(
             args["c"], args["d"], 0, x, args["xd"], 0.0, T_END, tol, 0.0, ta.order, 10**6,
             v.up, args["dparams"], args["sw"], args["lock"], args["ev_last"], ev_bi, ev_bt,
-            grid, gout, gdout, info, finfo, args["tc"], args["tcd"], args["ev_dt"], False)
+            grid, gout, gdout, info, finfo, args["tc"], args["ev_dt"], False)
 
     kernel_only()
     if not np.array_equal(x[: v.x0.size], res.state):  # pragma: no cover

@@ -386,7 +386,7 @@ def _init_call(c, d, nd, params, dparams):
 
 @njit(cache=True)
 def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_sgn,
-          ev_buf_idx, ev_buf_t, n_ev, tc, tcd, ev_dt, sw_br, sw_d, xn):
+          ev_buf_idx, ev_buf_t, n_ev, tc, ev_dt, sw_br, sw_d, xn):
     """One Taylor step from (t, x). Updates x, xd, sw, lock, ev_last in place;
     records non-terminal events. Returns (code, h, terminal_event_index, n_ev).
     ``sw_br`` is work space (NSW, 2) for the switches' sample brackets, ``sw_d``
@@ -556,7 +556,7 @@ def _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw, lock, ev_last, ev_
 @njit(cache=True)
 def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, params, dparams,
                sw, lock, ev_last, ev_buf_idx, ev_buf_t, grid, grid_out, grid_dout, info, finfo,
-               tc, tcd, ev_dt, single_step):
+               tc, ev_dt, single_step):
     """Propagate from t0 to t_end (or one step if single_step). Dense output
     at the sorted times ``grid`` (each in [t0, t_end]) goes to grid_out.
 
@@ -577,7 +577,6 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
     ev_buf_idx = _borrowed(ev_buf_idx)
     ev_buf_t = _borrowed(ev_buf_t)
     tc = _borrowed(tc)
-    tcd = _borrowed(tcd)
     ev_dt = _borrowed(ev_dt)
     _init_call(c, d, nd, params, dparams)
     ev_sgn = np.zeros(max(NEV, 1))
@@ -610,7 +609,7 @@ def _propagate(c, d, nd, x, xd, t0, t_end, tol, h_fixed, order, max_steps, param
             break
         code, h, ev_hit, n_ev = _step(c, d, nd, x, xd, t, t_end, tol, h_fixed, order, sw,
                                       lock, ev_last, ev_sgn, ev_buf_idx, ev_buf_t, n_ev,
-                                      tc, tcd, ev_dt, sw_br, sw_d, xn)
+                                      tc, ev_dt, sw_br, sw_d, xn)
         if code == 3:
             outcome = 3
             break
@@ -680,7 +679,6 @@ def _propagate_batch(x_all, p_all, t0, t_end, tol, h_fixed, order, max_steps, sw
     info = np.zeros(5, dtype=np.int64)
     finfo = np.zeros(5)
     tc = np.zeros((NX, order + 1))
-    tcd = np.zeros((NX, order + 1, 1))
     ev_dt = np.zeros(1)
     x = np.zeros(NX)
     for i in range(n):
@@ -693,7 +691,7 @@ def _propagate_batch(x_all, p_all, t0, t_end, tol, h_fixed, order, max_steps, sw
             ev_last[e] = 0
         _propagate(c, d, 0, x, xd, t0, t_end, tol, h_fixed, order, max_steps, p_all[i],
                    dparams, sw, lock, ev_last, ev_bi, ev_bt, grid, gout, gdout, info, finfo,
-                   tc, tcd, ev_dt, False)
+                   tc, ev_dt, False)
         for s in range(NX):
             x_all[i, s] = x[s]
         out_info[i, 0] = info[0]

@@ -380,9 +380,6 @@ class TaylorIntegrator:
         self._d = _aligned_zeros((k.n_rows if nd else 1, self._order + 1 if nd else 1,
                                   max(nd, _LANES)))
         self._xd = _aligned_zeros((k.n_integrated, n))
-        # the kernels' tcd argument is no longer used (the dense output of the
-        # derivatives reads d itself): a placeholder of the same type
-        self._tcd = np.zeros((k.n_integrated, 1, n))
         self._ev_dt = np.zeros(n)
 
     def _padded_seeds(self, sens: Sensitivity
@@ -509,7 +506,7 @@ class TaylorIntegrator:
         args = (self._c, self._d, ndp, self._x, self._xd, self._t, float(t_end), self.tol,
                 self._h_fixed, self._order, max_steps, self._up, dparams, self._sw,
                 self._lock, self._ev_last, ev_bi, ev_bt, g, gout, gdout, info, finfo,
-                self._tc, self._tcd, self._ev_dt, single_step)
+                self._tc, self._ev_dt, single_step)
         if fn.overloads:
             fn(*args)
         else:
