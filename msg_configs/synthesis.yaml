@@ -59,6 +59,10 @@ final_descent_pitch_damping: {value: 0.9, unit: "1"}
 # 0.5 m/s with the settings below, 50 of 50 with the pitch guard (an earlier law: 3 m 35
 # of 46, 10 m 5 runs without touchdown)
 final_descent_height: {value: 6, unit: m, note: "0: the final descent only after T"}
+# ... or, sinking at v, below v^2 / (2 x stop_deceleration) + stop_margin: the height
+# in which the final descent can still stop the sink (0: off)
+final_descent_stop_deceleration: {value: 0.3, unit: m/s^2}
+final_descent_stop_margin: {value: 1.0, unit: m}
 final_descent_pitch_guard: {value: 8, unit: deg,
                             note: "in the terminal phase a pitch beyond this hands the ship
                                    to the final descent at any height (0: off). Light

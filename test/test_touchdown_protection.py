@@ -187,6 +187,27 @@ def test_a_pitch_slam_in_the_terminal_phase_hands_over_at_any_height() -> None:
     assert not off.check_handover(t_land - 9.9, slam)
 
 
+def test_a_ship_sinking_too_fast_to_stop_in_its_height_is_handed_over_above_6_m() -> None:
+    """The stopping-distance handover: sinking at v, below v^2 / (2 a) + margin."""
+    gear_z = max(z for _, z in SC.vehicle.landing_gear.points)
+    a, margin = 0.3, 1.0
+    cfg = dataclasses.replace(CFG, final_descent_height=6.0,
+                              final_descent_stop_deceleration=a, final_descent_stop_margin=margin)
+    floor = 2.0 ** 2 / (2.0 * a) + margin  # 7.67 m for 2 m/s
+    above = _state(x_e=990.0, z_e=-(gear_z + floor + 0.05), w=2.0)
+    below = _state(x_e=990.0, z_e=-(gear_z + floor - 0.05), w=2.0)
+    slow = _state(x_e=990.0, z_e=-(gear_z + floor - 0.05), w=1.0)  # floor 6 m then
+    ctl = DTLandingController(SC, cfg)
+    ctl.a = np.zeros(ctl.config.layout.size)
+    assert not ctl.check_handover(100.0, above)
+    assert not ctl.check_handover(100.1, slow)
+    assert ctl.check_handover(100.2, below)
+    assert ctl.phase(100.3) == "FINAL_DESCENT"
+    off = DTLandingController(SC, dataclasses.replace(cfg, final_descent_stop_deceleration=0.0))
+    off.a = np.zeros(off.config.layout.size)
+    assert not off.check_handover(100.2, below)
+
+
 def test_the_sink_guard_acts_beyond_the_envelope_only() -> None:
     ctl = DTLandingController(SC, CFG)
     props = MassProperties.from_config(SC.vehicle).with_heaviness(

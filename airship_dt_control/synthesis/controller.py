@@ -172,6 +172,10 @@ class SynthesisConfig:
     #: planned) the final descent takes over from the program for good [m] (0: only
     #: after T_eff)
     final_descent_height: float = quantity("m", ge=0.0, le=100.0, default=6.0)
+    #: ... or, sinking at v, below v^2 / (2 a) + margin, the height in which the final
+    #: descent can still stop the sink at the deceleration a [m/s^2] (0: off) [m]
+    final_descent_stop_deceleration: float = quantity("m/s^2", ge=0.0, le=10.0, default=0.3)
+    final_descent_stop_margin: float = quantity("m", ge=0.0, le=100.0, default=1.0)
     #: in the terminal phase (T_eff frozen), a pitch beyond this hands the ship to the
     #: final descent at once, whatever its height [rad] (0: off)
     final_descent_pitch_guard: float = quantity("rad", ge=0.0, le=math.pi / 2.0,
@@ -473,19 +477,27 @@ class DTLandingController:
     def check_handover(self, t: float, state: Any) -> bool:
         """Hand the ship to the final descent for good (after the ballast drop, when one
         is planned: the descent's law is written for the touchdown's mass properties)
-        when its lowest gear is below ``final_descent_height``, or, in the terminal phase
-        (T_eff frozen), when its pitch is beyond ``final_descent_pitch_guard``: over the
-        last seconds of a vanishing horizon a ship still high above the ground is brought
-        down by a plan that slams the attitude (light turbulence, seed 19: -19.6 deg and
-        0.91 m/s at the touchdown, 3 s after the handover at 6 m). True when the final
-        descent flies the ship at t."""
+        when its lowest gear is below ``final_descent_height``, or below the height in
+        which the final descent can still stop its sink v (v^2 / (2 a) +
+        ``final_descent_stop_margin``, a ``final_descent_stop_deceleration``: a plan that
+        trades height for braking brought the ship to 6 m sinking at 1.8-2.5 m/s, and
+        the ground met it 2-4 s later at 0.85-3 m/s; light seeds 50-99), or, in the
+        terminal phase (T_eff frozen), when its pitch is beyond
+        ``final_descent_pitch_guard``: over the last seconds of a vanishing horizon a ship
+        still high above the ground is brought down by a plan that slams the attitude
+        (light turbulence, seed 19: -19.6 deg and 0.91 m/s at the touchdown, 3 s after the
+        handover at 6 m). True when the final descent flies the ship at t."""
         cfg = self.config
         drop_pending = self._drop_planned and not self._dropped
         if self._descent_from is not None or cfg.final_descent_rate <= 0.0 or drop_pending:
             return self.in_final_descent(t)
         x = np.asarray(state, dtype=float)
-        low = (cfg.final_descent_height > 0.0
-               and self.problem.gear_height(x)[0] < cfg.final_descent_height)
+        floor = cfg.final_descent_height
+        if cfg.final_descent_stop_deceleration > 0.0:
+            sink = max(-self.problem.kinematics(x)[0], 0.0)
+            floor = max(floor, sink * sink / (2.0 * cfg.final_descent_stop_deceleration)
+                        + cfg.final_descent_stop_margin)
+        low = floor > 0.0 and self.problem.gear_height(x)[0] < floor
         slam = (cfg.final_descent_pitch_guard > 0.0 and self._t_term is not None
                 and abs(float(x[_THETA])) > cfg.final_descent_pitch_guard)
         if low or slam:
