@@ -55,8 +55,9 @@ it stands, without re-solving. The terminal condition asks for a small sink
 rate v_touchdown at zero gear height, so the program ends on the ground. The last
 metres are flown by the final descent (``final_descent_rate`` > 0,
 :mod:`airship_dt_control.synthesis.descent`), which takes over for good once the
-lowest gear is below ``final_descent_height`` (after the ballast drop), when the
-terminal phase's plan pitches the ship beyond ``final_descent_pitch_guard`` (the last
+lowest gear is below ``final_descent_height`` (after the ballast drop) or below the
+height in which it can still stop the sink (``final_descent_stop_deceleration``), when
+the terminal phase's plan pitches the ship beyond ``final_descent_pitch_guard`` (the last
 seconds' plan slams the attitude to bring down a ship still high), or at T_eff without
 a touchdown: a feedback law that sets the thrust vector afresh each cycle and
 times a slow descent to meet the ground as the ship passes the set distance (the
@@ -388,8 +389,8 @@ class DTLandingController:
         #: thrust) is also the sink guard's
         self.descent = self._make_descent(final)
         #: the time the final descent took over before T_eff (:meth:`check_handover`:
-        #: the gear below ``final_descent_height``, or the pitch guard) [s]; None while
-        #: the program flies
+        #: the gear below ``final_descent_height`` or its stopping height, or the pitch
+        #: guard) [s]; None while the program flies
         self._descent_from: float | None = None
 
     # -- the parts of one cycle ---------------------------------------------------------
@@ -468,7 +469,7 @@ class DTLandingController:
     def in_final_descent(self, t: float) -> bool:
         """True when the final descent flies the ship (``final_descent_rate`` > 0): after
         T_eff, or from the cycle :meth:`check_handover` handed it over (the lowest gear
-        below ``final_descent_height``, or the pitch guard)."""
+        below ``final_descent_height`` or its stopping height, or the pitch guard)."""
         if self.config.final_descent_rate <= 0.0:
             return False
         return (self._descent_from is not None and t >= self._descent_from) \

@@ -4,11 +4,14 @@ The program of eqs. 10-13 is a whole-horizon plan re-solved from the current sta
 close to the ground it cannot reject the gusts of the last seconds (flown by the
 program to the ground, 29 of 50 light-turbulence landings met it before T, none of
 them at a sink below 0.5 m/s; handed to this law at 6 m, or earlier when the terminal
-phase's plan pitches the ship beyond 8 deg, 50 of 50 touch down below 0.5 m/s). Once the
-lowest gear is below ``final_descent_height`` (after the ballast drop, when one is
-planned), on that pitch guard, or at T_eff without a touchdown, the controller hands the
-ship to this law for good (:class:`TerminalDescent`, a terminal phase in the sense of
-the issue: the end of the horizon made well conditioned by taking it out of the plan).
+phase's plan pitches the ship beyond 8 deg, 50 of 50 touch down below 0.5 m/s; on light
+seeds 50-99 44 of 50, 48 with the stopping-distance handover). Once the lowest gear is
+below ``final_descent_height`` (after the ballast drop, when one is planned) or below
+the height in which this law can still stop the sink (v^2 / (2 a) + margin,
+``final_descent_stop_*``), on that pitch guard, or at T_eff without a touchdown, the
+controller hands the ship to this law for good (:class:`TerminalDescent`, a terminal
+phase in the sense of the issue: the end of the horizon made well conditioned by taking
+it out of the plan).
 
 The law sets the engines afresh each control cycle from the forces wanted in earth
 axes (x_E forward along the track, up positive, N):
