@@ -203,9 +203,10 @@ def test_a_ship_sinking_too_fast_to_stop_in_its_height_is_handed_over_above_6_m(
     assert not ctl.check_handover(100.1, slow)
     assert ctl.check_handover(100.2, below)
     assert ctl.phase(100.3) == "FINAL_DESCENT"
-    off = DTLandingController(SC, dataclasses.replace(cfg, final_descent_stop_deceleration=0.0))
-    off.a = np.zeros(off.config.layout.size)
-    assert not off.check_handover(100.2, below)
+    for change in ({"final_descent_stop_deceleration": 0.0}, {"final_descent_height": 0.0}):
+        off = DTLandingController(SC, dataclasses.replace(cfg, **change))
+        off.a = np.zeros(off.config.layout.size)
+        assert not off.check_handover(100.2, below), change
 
 
 def test_the_sink_guard_acts_beyond_the_envelope_only() -> None:

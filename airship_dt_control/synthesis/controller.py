@@ -174,7 +174,8 @@ class SynthesisConfig:
     #: after T_eff)
     final_descent_height: float = quantity("m", ge=0.0, le=100.0, default=6.0)
     #: ... or, sinking at v, below v^2 / (2 a) + margin, the height in which the final
-    #: descent can still stop the sink at the deceleration a [m/s^2] (0: off) [m]
+    #: descent can still stop the sink at the deceleration a [m/s^2] (0: off) [m]; with
+    #: final_descent_height 0 neither applies
     final_descent_stop_deceleration: float = quantity("m/s^2", ge=0.0, le=10.0, default=0.3)
     final_descent_stop_margin: float = quantity("m", ge=0.0, le=100.0, default=1.0)
     #: in the terminal phase (T_eff frozen), a pitch beyond this hands the ship to the
@@ -493,8 +494,8 @@ class DTLandingController:
         if self._descent_from is not None or cfg.final_descent_rate <= 0.0 or drop_pending:
             return self.in_final_descent(t)
         x = np.asarray(state, dtype=float)
-        floor = cfg.final_descent_height
-        if cfg.final_descent_stop_deceleration > 0.0:
+        floor = cfg.final_descent_height  # 0: the final descent only after T_eff
+        if floor > 0.0 and cfg.final_descent_stop_deceleration > 0.0:
             sink = max(-self.problem.kinematics(x)[0], 0.0)
             floor = max(floor, sink * sink / (2.0 * cfg.final_descent_stop_deceleration)
                         + cfg.final_descent_stop_margin)
