@@ -110,8 +110,12 @@ def test_an_interrupted_recording_without_loss(tmp_path: Path) -> None:
 
 def test_bad_input_names_the_bag_and_changes_nothing(tmp_path: Path,
                                                      capsys: pytest.CaptureFixture[str]) -> None:
-    with pytest.raises(BagNotFoundError, match="nope"):
+    with pytest.raises(BagNotFoundError, match="nope' does not exist"):
         recover_bag(tmp_path / "nope")
+    (tmp_path / "afile").write_text("x")
+    with pytest.raises(BagNotFoundError, match="not a bag folder"):
+        recover_bag(tmp_path / "afile")
+    (tmp_path / "afile").unlink()
     empty = tmp_path / "empty"
     empty.mkdir()
     with pytest.raises(BagNotFoundError, match=r"empty_0\.mcap\.partial"):

@@ -58,6 +58,9 @@ class RecoveryReport:
 
 
 def _partial_file(folder: Path) -> Path:
+    if not folder.exists():
+        msg = f"bag {str(folder)!r} does not exist"
+        raise BagNotFoundError(msg)
     if not folder.is_dir():
         msg = f"bag {str(folder)!r} is not a bag folder"
         raise BagNotFoundError(msg)
