@@ -68,6 +68,10 @@ final_descent_pitch_guard: {value: 8, unit: deg,
                                    to the final descent at any height (0: off). Light
                                    turbulence, 50 seeds: sink <= 0.5 49 -> 50, within 5 m
                                    22 -> 24, within all limits 15 -> 18"}
+final_descent_pitch_lead: {value: 2, unit: s,
+                           note: "the guard acts on the pitch this far ahead, theta + q lead
+                                  (a slam in progress: light seed 58 touched down at 1.27 m/s
+                                  and -15 deg with 0 s, at 0.13 m/s with 2 s)"}
 # its sink reference (airship_dt_control.synthesis.descent.sink_reference): the envelope
 # min(final_descent_rate, touch_rate + slope x gear height) within the capture radius of the
 # set distance, elsewhere timed so that the gear meets the ground as the ship reaches it

@@ -187,6 +187,26 @@ def test_a_pitch_slam_in_the_terminal_phase_hands_over_at_any_height() -> None:
     assert not off.check_handover(t_land - 9.9, slam)
 
 
+def test_the_pitch_guard_sees_a_slam_in_progress() -> None:
+    """In the terminal phase the guard acts on the pitch ``lead`` seconds ahead."""
+    gear_z = max(z for _, z in SC.vehicle.landing_gear.points)
+    guard, lead = math.radians(8.0), 2.0
+    cfg = dataclasses.replace(CFG, final_descent_pitch_guard=guard,
+                              final_descent_pitch_lead=lead)
+    t_land = SC.landing.landing_time
+    high = dict(x_e=990.0, z_e=-(gear_z + 14.0), theta=-math.radians(2.0))
+    # -2 deg now, at -3.5 deg/s: -9 deg in 2 s; at -2.5 deg/s: -7 deg
+    slamming = _state(q=-math.radians(3.5), **high)
+    turning = _state(q=-math.radians(2.5), **high)
+    for lead_s, hands_over in ((lead, True), (0.0, False)):
+        ctl = DTLandingController(SC, dataclasses.replace(cfg, final_descent_pitch_lead=lead_s))
+        ctl.a = np.zeros(ctl.config.layout.size)
+        assert not ctl.check_handover(t_land - 30.0, slamming)  # before the terminal phase
+        ctl.landing_time(t_land - ctl.config.terminal_floor)
+        assert not ctl.check_handover(t_land - 10.0, turning)
+        assert ctl.check_handover(t_land - 9.9, slamming) is hands_over
+
+
 def test_a_ship_sinking_too_fast_to_stop_in_its_height_is_handed_over_above_6_m() -> None:
     """The stopping-distance handover: sinking at v, below v^2 / (2 a) + margin."""
     gear_z = max(z for _, z in SC.vehicle.landing_gear.points)

@@ -182,6 +182,8 @@ class SynthesisConfig:
     #: final descent at once, whatever its height [rad] (0: off)
     final_descent_pitch_guard: float = quantity("rad", ge=0.0, le=math.pi / 2.0,
                                                 default=math.radians(8.0))
+    #: ... on the pitch predicted this far ahead, theta + q lead [s] (a slam in progress)
+    final_descent_pitch_lead: float = quantity("s", ge=0.0, le=60.0, default=2.0)
     #: the final descent's sink envelope min(final_descent_rate, touch rate + slope *
     #: gear height) [m/s, 1/s] (:func:`~airship_dt_control.synthesis.descent.sink_reference`)
     final_descent_touch_rate: float = quantity("m/s", gt=0.0, le=2.0, default=0.06)
@@ -484,11 +486,14 @@ class DTLandingController:
         ``final_descent_stop_margin``, a ``final_descent_stop_deceleration``: a plan that
         trades height for braking brought the ship to 6 m sinking at 1.8-2.5 m/s, and
         the ground met it 2-4 s later at 0.85-3 m/s; light seeds 50-99), or, in the
-        terminal phase (T_eff frozen), when its pitch is beyond
-        ``final_descent_pitch_guard``: over the last seconds of a vanishing horizon a ship
-        still high above the ground is brought down by a plan that slams the attitude
-        (light turbulence, seed 19: -19.6 deg and 0.91 m/s at the touchdown, 3 s after the
-        handover at 6 m). True when the final descent flies the ship at t."""
+        terminal phase (T_eff frozen), when its pitch ``final_descent_pitch_lead`` seconds
+        ahead (theta + q lead) is beyond ``final_descent_pitch_guard``: over the last
+        seconds of a vanishing horizon a ship still high above the ground is brought down
+        by a plan that slams the attitude (light turbulence, seed 19: -19.6 deg and
+        0.91 m/s at the touchdown, 3 s after the handover at 6 m; seed 58: at -3.9 deg/s,
+        handed over on the pitch itself at -8.1 deg, it touched down at -15.3 deg and
+        1.27 m/s; on the pitch 2 s ahead it is handed over at -2.2 deg, 1.7 s earlier, and
+        touches down at 0.13 m/s). True when the final descent flies the ship at t."""
         cfg = self.config
         drop_pending = self._drop_planned and not self._dropped
         if self._descent_from is not None or cfg.final_descent_rate <= 0.0 or drop_pending:
@@ -501,7 +506,8 @@ class DTLandingController:
                         + cfg.final_descent_stop_margin)
         low = floor > 0.0 and self.problem.gear_height(x)[0] < floor
         slam = (cfg.final_descent_pitch_guard > 0.0 and self._t_term is not None
-                and abs(float(x[_THETA])) > cfg.final_descent_pitch_guard)
+                and abs(float(x[_THETA]) + cfg.final_descent_pitch_lead * float(x[_Q]))
+                > cfg.final_descent_pitch_guard)
         if low or slam:
             self._descent_from = float(t)
         return self.in_final_descent(t)
