@@ -5,7 +5,8 @@ close to the ground it cannot reject the gusts of the last seconds (flown by the
 program to the ground, 29 of 50 light-turbulence landings met it before T, none of
 them at a sink below 0.5 m/s; handed to this law at 6 m, or earlier when the terminal
 phase's plan pitches the ship beyond 8 deg, 50 of 50 touch down below 0.5 m/s; on light
-seeds 50-99 44 of 50, 48 with the stopping-distance handover). Once the lowest gear is
+seeds 50-99 44 of 50, 49 with the stopping-distance handover and the guard on the pitch
+2 s ahead). Once the lowest gear is
 below ``final_descent_height`` (after the ballast drop, when one is planned) or below
 the height in which this law can still stop the sink (v^2 / (2 a) + margin,
 ``final_descent_stop_*``), on that pitch guard, or at T_eff without a touchdown, the
