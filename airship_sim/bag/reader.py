@@ -47,17 +47,24 @@ class TopicInfo:
     qos: list[QosProfile] = field(default_factory=list)
 
 
+def existing_folder(p: Path, given: str | os.PathLike[str]) -> Path:
+    """``p`` if it is a folder; else BagNotFoundError naming ``given`` (what the user
+    passed)."""
+    if not p.exists():
+        msg = f"bag {str(given)!r} does not exist"
+        raise BagNotFoundError(msg)
+    if not p.is_dir():
+        msg = f"bag {str(given)!r} is not a bag folder (expected a folder with {METADATA_FILE})"
+        raise BagNotFoundError(msg)
+    return p
+
+
 def resolve_bag_path(path: str | os.PathLike[str]) -> Path:
     """The bag folder of ``path`` (a bag folder, its metadata.yaml or its .mcap file)."""
     p = Path(path)
     if p.is_file() and (p.name == METADATA_FILE or p.suffix == ".mcap"):
         p = p.parent
-    if not p.exists():
-        msg = f"bag {str(path)!r} does not exist"
-        raise BagNotFoundError(msg)
-    if not p.is_dir():
-        msg = f"bag {str(path)!r} is not a bag folder (expected a folder with {METADATA_FILE})"
-        raise BagNotFoundError(msg)
+    existing_folder(p, path)
     if not (p / METADATA_FILE).is_file():
         if any(x.name.endswith(PARTIAL_SUFFIX) for x in p.iterdir()):
             msg = (f"bag {str(path)!r} is incomplete (recording interrupted: no {METADATA_FILE});"

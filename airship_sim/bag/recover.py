@@ -37,7 +37,8 @@ from mcap.stream_reader import CRCValidationError, StreamReader
 
 from .errors import BagError, BagExistsError, BagFormatError, BagNotFoundError
 from .qos import parse_qos_list
-from .writer import METADATA_FILE, PARTIAL_SUFFIX, BagWriter, _fsync_dir
+from .reader import existing_folder
+from .writer import METADATA_FILE, BagWriter, _fsync_dir, mcap_file, partial_file
 
 __all__ = ["RecoveryReport", "main", "recover_bag"]
 
@@ -58,20 +59,15 @@ class RecoveryReport:
 
 
 def _partial_file(folder: Path) -> Path:
-    if not folder.exists():
-        msg = f"bag {str(folder)!r} does not exist"
-        raise BagNotFoundError(msg)
-    if not folder.is_dir():
-        msg = f"bag {str(folder)!r} is not a bag folder"
-        raise BagNotFoundError(msg)
+    existing_folder(folder, folder)
     if (folder / METADATA_FILE).exists():
         msg = f"bag {str(folder)!r} is complete ({METADATA_FILE} exists); nothing to recover"
         raise BagExistsError(msg)
-    partial = folder / f"{folder.name}_0.mcap{PARTIAL_SUFFIX}"
+    partial = partial_file(folder)
     if not partial.is_file():
         msg = f"bag {str(folder)!r} has no {partial.name} to recover"
         raise BagNotFoundError(msg)
-    if (folder / f"{folder.name}_0.mcap").exists():
+    if mcap_file(folder).exists():
         msg = f"bag {str(folder)!r} has both {partial.name} and a finished MCAP file; " \
               "remove the one that is not wanted"
         raise BagExistsError(msg)
@@ -136,7 +132,7 @@ def recover_bag(path: str | os.PathLike[str]) -> RecoveryReport:
                 raise
         # move the finished bag in; only then remove the partial file
         done = work / folder.name
-        os.replace(done / f"{folder.name}_0.mcap", folder / f"{folder.name}_0.mcap")
+        os.replace(mcap_file(done), mcap_file(folder))
         os.replace(done / METADATA_FILE, folder / METADATA_FILE)
         _fsync_dir(folder)
         partial.unlink()

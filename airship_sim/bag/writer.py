@@ -42,6 +42,17 @@ ROS_DISTRO = "jazzy"
 BAG_VERSION = 9
 
 
+def mcap_file(folder: Path) -> Path:
+    """The finished MCAP file of the bag folder ``folder`` (``<run>_0.mcap``, the run
+    name being the folder's)."""
+    return folder / f"{folder.name}_0.mcap"
+
+
+def partial_file(folder: Path) -> Path:
+    """The MCAP file of ``folder`` while it is recorded (``<run>_0.mcap.partial``)."""
+    return folder / f"{folder.name}_0.mcap{PARTIAL_SUFFIX}"
+
+
 @dataclass
 class TopicSpec:
     """A topic registered with the writer."""
@@ -118,12 +129,12 @@ class BagWriter:
     @property
     def mcap_path(self) -> Path:
         """Where the finished MCAP file is (``<run>_0.mcap``)."""
-        return self.path / f"{self.name}_0.mcap"
+        return mcap_file(self.path)
 
     @property
     def partial_path(self) -> Path:
         """Where the MCAP file is while recording."""
-        return self.path / f"{self.name}_0.mcap{PARTIAL_SUFFIX}"
+        return partial_file(self.path)
 
     @property
     def is_open(self) -> bool:
