@@ -29,6 +29,7 @@ import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 import zstandard
 from mcap.exceptions import McapError
@@ -85,61 +86,63 @@ def recover_bag(path: str | os.PathLike[str]) -> RecoveryReport:
     partial = _partial_file(folder)
     size = partial.stat().st_size
     work = folder.parent / f".{folder.name}.recovering"
+    done = work / folder.name  # the new bag, written in full before it is moved in
     if work.exists():
         shutil.rmtree(work)  # left by an earlier recovery that was itself interrupted
-    schemas: dict[int, tuple[str, str]] = {}  # id: (type, ros2msg text)
-    channels: dict[int, str] = {}
-    count = 0
-    good_end = 0
     try:
-        with open(partial, "rb") as src:
-            writer = BagWriter(work / folder.name, custom_data={
-                "recovered_from": partial.name})
-            writer.open()
-            try:
-                records = StreamReader(src, validate_crcs=True).records
-                try:
-                    for record in records:
-                        if isinstance(record, Schema):
-                            schemas[record.id] = (record.name,
-                                                  record.data.decode("utf-8", "replace"))
-                        elif isinstance(record, Channel):
-                            schema = schemas.get(record.schema_id)
-                            if schema is None:
-                                msg = (f"{partial}: channel {record.topic!r} names schema "
-                                       f"{record.schema_id}, which comes before it nowhere")
-                                raise BagFormatError(msg)
-                            meta = record.metadata
-                            writer.add_topic(
-                                record.topic, schema[0], schema=schema[1],
-                                qos=parse_qos_list(meta.get("offered_qos_profiles", "")),
-                                topic_type_hash=meta.get("topic_type_hash", ""))
-                            channels[record.id] = record.topic
-                        elif isinstance(record, Message) and record.channel_id in channels:
-                            writer.write(channels[record.channel_id], record.data,
-                                         record.log_time, record.publish_time)
-                            count += 1
-                        good_end = src.tell()
-                except _TRUNCATION_ERRORS as exc:
-                    if good_end == 0:
-                        msg = f"{partial} is not an MCAP file: {exc}"
-                        raise BagFormatError(msg) from None
-                writer.custom_data["recovered_messages"] = str(count)
-                writer.custom_data["recovered_unreadable_bytes"] = str(max(size - good_end, 0))
-                writer.close()
-            except BaseException:
-                writer.abort()
-                raise
-        # move the finished bag in; only then remove the partial file
-        done = work / folder.name
+        writer = BagWriter(done, custom_data={"recovered_from": partial.name})
+        writer.open()
+        try:
+            with open(partial, "rb") as src:
+                count, topics, good_end = _copy_records(src, writer, partial)
+            unreadable = max(size - good_end, 0)
+            writer.custom_data["recovered_messages"] = str(count)
+            writer.custom_data["recovered_unreadable_bytes"] = str(unreadable)
+            writer.close()
+        except BaseException:
+            writer.abort()
+            raise
         os.replace(mcap_file(done), mcap_file(folder))
         os.replace(done / METADATA_FILE, folder / METADATA_FILE)
         _fsync_dir(folder)
         partial.unlink()
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    return RecoveryReport(path=folder, message_count=count, topic_count=len(channels),
-                          unreadable_bytes=max(size - good_end, 0))
+    return RecoveryReport(path=folder, message_count=count, topic_count=topics,
+                          unreadable_bytes=unreadable)
+
+
+def _copy_records(src: BinaryIO, writer: BagWriter, partial: Path) -> tuple[int, int, int]:
+    """Stream the partial MCAP file ``src`` into ``writer`` up to its first cut-off or
+    corrupt record. Returns (messages written, topics, offset where reading stopped)."""
+    schemas: dict[int, tuple[str, str]] = {}  # id: (type, ros2msg text)
+    channels: dict[int, str] = {}  # id: topic
+    count = good_end = 0
+    try:
+        for record in StreamReader(src, validate_crcs=True).records:
+            if isinstance(record, Schema):
+                schemas[record.id] = (record.name, record.data.decode("utf-8", "replace"))
+            elif isinstance(record, Channel):
+                schema = schemas.get(record.schema_id)
+                if schema is None:
+                    msg = (f"{partial}: channel {record.topic!r} names schema "
+                           f"{record.schema_id}, which no record before it defines")
+                    raise BagFormatError(msg)
+                meta = record.metadata
+                writer.add_topic(record.topic, schema[0], schema=schema[1],
+                                 qos=parse_qos_list(meta.get("offered_qos_profiles", "")),
+                                 topic_type_hash=meta.get("topic_type_hash", ""))
+                channels[record.id] = record.topic
+            elif isinstance(record, Message) and record.channel_id in channels:
+                writer.write(channels[record.channel_id], record.data, record.log_time,
+                             record.publish_time)
+                count += 1
+            good_end = src.tell()
+    except _TRUNCATION_ERRORS as exc:
+        if good_end == 0:
+            msg = f"{partial} is not an MCAP file: {exc}"
+            raise BagFormatError(msg) from None
+    return count, len(channels), good_end
 
 
 def main(argv: Sequence[str] | None = None) -> int:
