@@ -166,10 +166,9 @@ def run_one(kind: str, scenario_path: str, seed: int, turbulence: str,
 
 
 def _descent_case(report: Any) -> str:
-    """The final descent's case in its report's message (the DT controller's
-    ``"capture: sink reference ..."``), or ``"final_descent"`` when it names none."""
-    case = str(getattr(report, "message", "")).split(":")[0].strip()
-    return case or "final_descent"
+    """The final descent's case in its report (the DT controller's ``descent_case``),
+    or ``"final_descent"`` when it names none (the baseline's)."""
+    return str(getattr(report, "descent_case", "")) or "final_descent"
 
 
 def _run_task(task: tuple[str, str, int, str, str, str | None]) -> RunResult:

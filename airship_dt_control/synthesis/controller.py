@@ -310,6 +310,8 @@ class CycleReport:
     evaluations: int
     message: str = ""
     program: FloatArray = field(default_factory=lambda: np.zeros(0))  # A applied
+    #: a FINAL_DESCENT cycle's case of the sink reference (:data:`.descent.BRANCHES`)
+    descent_case: str = ""
 
 
 class DTLandingController:
@@ -913,7 +915,8 @@ class DTLandingController:
                              constraint_norm=math.nan, optimality_norm=math.nan,
                              time_to_go=t_eff - t, landing_time=t_eff, cost=math.nan,
                              evaluations=0, message=f"{law.last_branch}: sink reference "
-                             f"{law.last_sink_reference:.3f} m/s")
+                             f"{law.last_sink_reference:.3f} m/s",
+                             descent_case=law.last_branch)
         self.last_report = report
         self.reports.append(report)
         return out
