@@ -59,8 +59,9 @@ final_descent_pitch_damping: {value: 0.9, unit: "1"}
 # 0.5 m/s with the settings below, 50 of 50 with the pitch guard (an earlier law: 3 m 35
 # of 46, 10 m 5 runs without touchdown)
 final_descent_height: {value: 6, unit: m, note: "0: the final descent only after T"}
-# ... or, sinking at v, below v^2 / (2 x stop_deceleration) + stop_margin: the height
-# in which the final descent can still stop the sink (0: off)
+# ... or, sinking at v, below v lag + v^2 / (2 x stop_deceleration) + stop_margin, lag the
+# engines' time constant (zeppelin_nt.yaml): the height in which the final descent can
+# still stop the sink (0: off)
 final_descent_stop_deceleration: {value: 0.3, unit: m/s^2}
 final_descent_stop_margin: {value: 1.0, unit: m}
 final_descent_pitch_guard: {value: 8, unit: deg,
@@ -97,6 +98,12 @@ final_descent_speed_cap: {value: 1.0, unit: m/s}
 final_descent_braking: {value: 0.03, unit: m/s^2,
                         note: "the speed command stays below sqrt(2 x this x distance): after
                                the drop the level ship brakes with about 0.16 kN"}
+# lift first: the side pair's thrust line (earth axes) stays at least this far above the
+# horizontal, forwards or backwards (reversed thrust when the force wanted points down); 0:
+# the line of the wanted force or its opposite, whichever fits better, down to a horizontal
+# push that lost the lift while the swivel slewed (light seed 98 touched down at 0.68 m/s).
+# Light seeds 0-99, sink <= 0.5 m/s: 98 of 100 -> 100; moderate 0-49: 24 -> 41 of 50
+final_descent_thrust_elevation: {value: 60, unit: deg}
 # the sink-rate envelope near the ground: the side pair corrects a sink beyond
 # flare_sink_rate + flare_rate x gear height at once (the plan knows no ground)
 flare_time_constant: {value: 3, unit: s,

@@ -35,7 +35,8 @@ def _settings(**changes: float) -> DescentSettings:
     base = dict(nominal_rate=0.25, touch_rate=0.06, slope=0.04, hover_height=1.5, catch_rate=0.3,
                 capture=4.0,
                 patience=40.0, time_constant=2.0, position_frequency=0.125, capture_frequency=0.25,
-                speed_cap=1.0, braking=0.03, pitch_gains=(0.0, 0.0))
+                speed_cap=1.0, braking=0.03, pitch_gains=(0.0, 0.0),
+                thrust_elevation=math.radians(60.0))
     base.update(changes)
     return DescentSettings(**base)  # type: ignore[arg-type]
 
@@ -98,6 +99,30 @@ def test_a_climb_gets_reversed_thrust_and_a_position_ahead_a_swivel_back() -> No
     out = ctl.final_descent(200.0, ahead)
     assert out["mu_side_cmd"] > math.pi / 2  # tilted back
     assert out["lever_side_cmd"] > 0.0
+
+
+def test_lift_comes_first_when_a_head_gust_pushes_the_ship_back() -> None:
+    """50 m short, pushed back at 2.6 m/s, the gear 4 m up: the forward push wanted is many
+    times the lift. The thrust line stays at least final_descent_thrust_elevation above
+    the horizontal, lever forward; with the elevation 0 it is laid down for the push."""
+    gear_z = max(z for _, z in SC.vehicle.landing_gear.points)
+    pushed = _state(x_e=SC.landing.target_distance - 50.0, z_e=-(gear_z + 4.0), u=-2.6,
+                    mu_side=math.pi / 2)
+    for elevation in (math.radians(60.0), math.radians(45.0)):
+        ctl = DTLandingController(SC, dataclasses.replace(
+            CFG, final_descent_thrust_elevation=elevation))
+        out = ctl.final_descent(200.0, pushed)
+        assert out["mu_side_cmd"] == pytest.approx(elevation)  # level: mu = phi
+        assert out["lever_side_cmd"] > 0.0
+    ctl = DTLandingController(SC, dataclasses.replace(CFG, final_descent_thrust_elevation=0.0))
+    assert ctl.final_descent(200.0, pushed)["mu_side_cmd"] < math.radians(20.0)
+    # wanting to sink faster (climbing at 1 m/s) and to go forward: reversed thrust along
+    # a line tilted back, so that it pushes down and forward, not down and back
+    climbing = _state(x_e=SC.landing.target_distance - 50.0, z_e=-(gear_z + 4.0), u=-2.6,
+                      w=-1.0, mu_side=math.pi / 2)
+    out = DTLandingController(SC, CFG).final_descent(200.0, climbing)
+    assert out["lever_side_cmd"] < 0.0
+    assert out["mu_side_cmd"] == pytest.approx(SC.actuator_limits.side_swivel_max)
 
 
 def test_the_overrun_uses_the_final_descent_and_no_new_plan() -> None:
@@ -208,15 +233,18 @@ def test_the_pitch_guard_sees_a_slam_in_progress() -> None:
 
 
 def test_a_ship_sinking_too_fast_to_stop_in_its_height_is_handed_over_above_6_m() -> None:
-    """The stopping-distance handover: sinking at v, below v^2 / (2 a) + margin."""
+    """The stopping-distance handover: sinking at v, below v lag + v^2 / (2 a) + margin,
+    the lag the engines' time constant."""
     gear_z = max(z for _, z in SC.vehicle.landing_gear.points)
     a, margin = 0.3, 1.0
+    lag = SC.vehicle.propulsion.engine_time_constant
+    assert lag == pytest.approx(1.5)
     cfg = dataclasses.replace(CFG, final_descent_height=6.0,
                               final_descent_stop_deceleration=a, final_descent_stop_margin=margin)
-    floor = 2.0 ** 2 / (2.0 * a) + margin  # 7.67 m for 2 m/s
+    floor = 2.0 * lag + 2.0 ** 2 / (2.0 * a) + margin  # 10.67 m for 2 m/s
     above = _state(x_e=990.0, z_e=-(gear_z + floor + 0.05), w=2.0)
     below = _state(x_e=990.0, z_e=-(gear_z + floor - 0.05), w=2.0)
-    slow = _state(x_e=990.0, z_e=-(gear_z + floor - 0.05), w=1.0)  # floor 6 m then
+    slow = _state(x_e=990.0, z_e=-(gear_z + floor - 0.05), w=1.0)  # floor 6 m then (4.2)
     ctl = DTLandingController(SC, cfg)
     ctl.a = np.zeros(ctl.config.layout.size)
     assert not ctl.check_handover(100.0, above)

@@ -173,9 +173,9 @@ class SynthesisConfig:
     #: planned) the final descent takes over from the program for good [m] (0: only
     #: after T_eff)
     final_descent_height: float = quantity("m", ge=0.0, le=100.0, default=6.0)
-    #: ... or, sinking at v, below v^2 / (2 a) + margin, the height in which the final
-    #: descent can still stop the sink at the deceleration a [m/s^2] (0: off) [m]; with
-    #: final_descent_height 0 neither applies
+    #: ... or, sinking at v, below v lag + v^2 / (2 a) + margin, the height in which the
+    #: final descent can still stop the sink at the deceleration a [m/s^2] (0: off) [m],
+    #: lag the engines' time constant [s]; with final_descent_height 0 neither applies
     final_descent_stop_deceleration: float = quantity("m/s^2", ge=0.0, le=10.0, default=0.3)
     final_descent_stop_margin: float = quantity("m", ge=0.0, le=100.0, default=1.0)
     #: in the terminal phase (T_eff frozen), a pitch beyond this hands the ship to the
@@ -206,6 +206,11 @@ class SynthesisConfig:
     #: stop there at this deceleration [m/s^2]
     final_descent_speed_cap: float = quantity("m/s", gt=0.0, le=20.0, default=1.0)
     final_descent_braking: float = quantity("m/s^2", gt=0.0, le=10.0, default=0.03)
+    #: the side pair's thrust line kept at least this far above the horizontal, forwards or
+    #: backwards: lift before along-track force (0: the line of the wanted force, or its
+    #: opposite, whichever fits better) [rad]
+    final_descent_thrust_elevation: float = quantity("rad", ge=0.0, le=math.pi / 2.0,
+                                                     default=math.radians(60.0))
     #: the sink-rate envelope near the ground (:meth:`DTLandingController.sink_guard`):
     #: time constant [s] of the side pair's correction of a sink beyond
     #: flare_sink_rate [m/s] + flare_rate [1/s] * gear height (0: off)
@@ -424,7 +429,8 @@ class DTLandingController:
             capture_frequency=cfg.final_descent_capture_frequency,
             speed_cap=cfg.final_descent_speed_cap, braking=cfg.final_descent_braking,
             pitch_gains=pitch_stabiliser_gains(veh, final, cfg.final_descent_pitch_frequency,
-                                               cfg.final_descent_pitch_damping))
+                                               cfg.final_descent_pitch_damping),
+            thrust_elevation=cfg.final_descent_thrust_elevation)
         return TerminalDescent(plant, settings)
 
     def notify_ballast_drop(self, params_after: FloatArray | None = None) -> None:
@@ -484,10 +490,13 @@ class DTLandingController:
         """Hand the ship to the final descent for good (after the ballast drop, when one
         is planned: the descent's law is written for the touchdown's mass properties)
         when its lowest gear is below ``final_descent_height``, or below the height in
-        which the final descent can still stop its sink v (v^2 / (2 a) +
-        ``final_descent_stop_margin``, a ``final_descent_stop_deceleration``: a plan that
-        trades height for braking brought the ship to 6 m sinking at 1.8-2.5 m/s, and
-        the ground met it 2-4 s later at 0.85-3 m/s; light seeds 50-99), or, in the
+        which the final descent can still stop its sink v (v lag + v^2 / (2 a) +
+        ``final_descent_stop_margin``, a ``final_descent_stop_deceleration``, lag the
+        engines' time constant, for the thrust to build up: a plan that trades height
+        for braking brought the ship to 6 m sinking at 1.8-2.5 m/s, and the ground met
+        it 2-4 s later at 0.85-3 m/s; light seeds 50-99; without the lag, seed 73 was
+        handed over at 7.7 m sinking at 2 m/s, its engines reversed, and touched down at
+        0.85 m/s), or, in the
         terminal phase (T_eff frozen), when its pitch ``final_descent_pitch_lead`` seconds
         ahead (theta + q lead) is beyond ``final_descent_pitch_guard``: over the last
         seconds of a vanishing horizon a ship still high above the ground is brought down
@@ -504,7 +513,9 @@ class DTLandingController:
         floor = cfg.final_descent_height  # 0: the final descent only after T_eff
         if floor > 0.0 and cfg.final_descent_stop_deceleration > 0.0:
             sink = max(-self.problem.kinematics(x)[0], 0.0)
-            floor = max(floor, sink * sink / (2.0 * cfg.final_descent_stop_deceleration)
+            lag = self.vehicle.propulsion.engine_time_constant
+            floor = max(floor, sink * lag
+                        + sink * sink / (2.0 * cfg.final_descent_stop_deceleration)
                         + cfg.final_descent_stop_margin)
         low = floor > 0.0 and self.problem.gear_height(x)[0] < floor
         slam = (cfg.final_descent_pitch_guard > 0.0 and self._t_term is not None

@@ -6,13 +6,13 @@ program to the ground, 29 of 50 light-turbulence landings met it before T, none 
 them at a sink below 0.5 m/s; handed to this law at 6 m, or earlier when the terminal
 phase's plan pitches the ship beyond 8 deg, 50 of 50 touch down below 0.5 m/s; on light
 seeds 50-99 44 of 50, 49 with the stopping-distance handover and the guard on the pitch
-2 s ahead). Once the lowest gear is
-below ``final_descent_height`` (after the ballast drop, when one is planned) or below
-the height in which this law can still stop the sink (v^2 / (2 a) + margin,
-``final_descent_stop_*``), on that pitch guard, or at T_eff without a touchdown, the
-controller hands the ship to this law for good (:class:`TerminalDescent`, a terminal
-phase in the sense of the issue: the end of the horizon made well conditioned by taking
-it out of the plan).
+2 s ahead, 50 with the lift-first allocation below). Once the lowest gear is below
+``final_descent_height`` (after the ballast drop, when one is planned) or below the
+height in which this law can still stop the sink (v lag + v^2 / (2 a) + margin,
+``final_descent_stop_*``, lag the engines' time constant), on that pitch guard, or at
+T_eff without a touchdown, the controller hands the ship to this law for good
+(:class:`TerminalDescent`, a terminal phase in the sense of the issue: the end of the
+horizon made well conditioned by taking it out of the plan).
 
 The law sets the engines afresh each control cycle from the forces wanted in earth
 axes (x_E forward along the track, up positive, N):
@@ -33,14 +33,24 @@ Allocation. The rear engine, swivelled up, holds the pitch (the pendulum placed 
 ``final_descent_pitch_frequency``, plus an integral of the pitch over 10 s for the trim:
 after the forward tank's drop the CG lies aft of the CV and the level ship needs the
 rear engine's lift). The side pair makes the rest of the force, F - F_rear: its swivel
-is commanded to the direction of that force or the opposite one (reversed thrust,
-lever < 0), whichever, within the swivel's range, leaves the smaller force error, and
-its lever is the least-squares fit of the force along the swivel's *actual* thrust line
-phi = mu + theta, the lift weighted 3 to 1 (LIFT_WEIGHT). The swivel moves at 5 deg/s; a
-lever computed for the commanded angle would, while the swivel slews, push the ship
-down with the reversed thrust meant for braking; and a swivel sent to the reversed
-direction nearest its range would brake with no lift at all (in calm air, with the
-position loop at 0.2 rad/s, that crashed the ship at 0.58 m/s).
+is commanded to the direction of that force, or of the opposite one with reversed thrust
+(lever < 0) when the force points down, the thrust line kept at least
+``final_descent_thrust_elevation`` (60 deg) above the horizontal, forwards or backwards:
+lift first. Its lever is the least-squares fit of the force along the swivel's *actual*
+thrust line phi = mu + theta, the lift weighted 3 to 1 (LIFT_WEIGHT). The swivel moves
+at 5 deg/s; a lever computed for the commanded angle would, while the swivel slews, push
+the ship down with the reversed thrust meant for braking; and a swivel sent to the
+reversed direction nearest its range would brake with no lift at all (in calm air, with
+the position loop at 0.2 rad/s, that crashed the ship at 0.58 m/s). With the elevation 0
+the swivel goes to the wanted direction or its opposite, whichever fits better: a ship
+pushed 50 m back by a head gust at 4 m gear height laid its thrust line down to 2 deg
+for the forward push, the lift went with it and it touched down at 0.68 m/s (light seed
+98); a ship that wanted to sink faster and to go forward was pushed back by reversed
+thrust while its swivel slewed. Measured with the lag above (scratch ``ana.py``, sink at
+most 0.5 m/s / within 5 m / within all limits): light seeds 0-49 49/21/16 -> 50/23/12,
+seeds 50-99 49/12/7 -> 50/19/8, moderate 0-49 24/7/3 -> 41/9/2; 45 deg gave 50/21/10,
+50/19/8 and 40/8/4. What it costs is along-track force: the ship touches down drifting
+back at up to 3.4 m/s more often (the ground-speed limit, 1 m/s).
 
 This is also why the along-track hold is weak: after the drop the level ship is
 W_h = 0.98 kN heavy and the rear engine carries 0.71 kN of it for the trim, so the
@@ -127,6 +137,7 @@ class DescentSettings:
     speed_cap: float               # largest ground speed it commands [m/s]
     braking: float                 # deceleration its speed command assumes [m/s^2]
     pitch_gains: tuple[float, float]  # (k_theta [1/rad], k_q [s/rad]) of the rear lever
+    thrust_elevation: float        # least elevation of the side pair's thrust line [rad]
 
 
 @dataclass(frozen=True)
@@ -256,16 +267,22 @@ class TerminalDescent:
         rear_push = rear_lever * p.rear_thrust * math.cos(p.rear_up + theta)
         fx_side, fup_side = f_x - rear_push, f_up - rear_lift
         lo, hi = p.swivel_range
-        # the swivel: the wanted direction or its opposite (reversed thrust), whichever,
-        # within the swivel's range, leaves the smaller force error (lift weighted)
-        mu = math.atan2(fup_side, fx_side) - theta
-        flip = mu + math.pi if mu < 0.0 else mu - math.pi
-        best = math.inf
-        for cand in (mu, flip):
-            cand = min(max(cand, lo), hi)
-            err = self._line_fit(cand + theta, fx_side, fup_side)[1]
-            if err < best:
-                best, mu_cmd = err, cand
+        psi = math.atan2(fup_side, fx_side)  # the wanted force's direction, earth axes
+        if s.thrust_elevation > 0.0:
+            # lift first: the thrust line along the wanted force, or against it (reversed
+            # thrust) when that points down, at least thrust_elevation above the horizontal
+            phi = psi if fup_side >= 0.0 else psi + math.pi
+            phi = min(max(phi, s.thrust_elevation), math.pi - s.thrust_elevation)
+            mu_cmd = min(max(phi - theta, lo), hi)
+        else:
+            # the wanted direction or its opposite (reversed thrust), whichever, within
+            # the swivel's range, leaves the smaller force error (lift weighted)
+            best = math.inf
+            for cand in (psi - theta, psi - theta + (math.pi if psi < theta else -math.pi)):
+                cand = min(max(cand, lo), hi)
+                err = self._line_fit(cand + theta, fx_side, fup_side)[1]
+                if err < best:
+                    best, mu_cmd = err, cand
         # the lever for the swivel's actual angle
         lever = self._line_fit(side_swivel + theta, fx_side, fup_side)[0]
         return {"mu": mu_cmd, "lever": lever, "elevator": 0.0, "rear_lever": rear_lever}
