@@ -84,11 +84,17 @@ forward push the side pair cannot cancel: 3 and 4 of 24), and a three-axis alloc
 both levers to the force and the pitch moment, the side swivel chosen on a grid (11 of
 24; with a +-2.5 deg dead band on the pitch hold, so that it may hang nose down to
 brake: 9 of 24; the side swivel held below 30 deg for a horizontal thrust, the rear
-lifting alone: the sink is lost). In light turbulence the program hands the ship over 2-40 m
-short of the set distance at up to 2.9 m/s (it has traded height for braking). Of 50
-light landings (session 6) the 18-20 that end inside the capture radius are all within
-5 m; the others end on a timed drop that meets the ground early (18), or are set down
-by a gust while they wait at the hover height (10-12), or end on the patience (2).
+lifting alone: the sink is lost). Session 8: the pitch hold aimed at the ship's own
+trim after the drop (the CG 0.27 m aft of the CV hangs it 3.9 deg nose up, so the rear
+engine lifts less and the side pair more), capped at 3 and 4.5 deg: 8 of 24 within 5 m
+against 10 (branch ``exp-nose-up``); the braking wanted clipped to what the 120 deg line
+gives with the lift: 8 and, with the 3 deg trim, 6.
+
+In light turbulence the program hands the ship over 2-40 m short of the set distance
+at up to 2.9 m/s (it has traded height for braking). Of 50 light landings (session 6)
+the 18-20 that end inside the capture radius are all within 5 m; the others end on a
+timed drop that meets the ground early (18), or are set down by a gust while they wait
+at the hover height (10-12), or end on the patience (2).
 
 The sink reference (:func:`sink_reference`) times the touchdown. The ship follows the
 air's along-track motion, so it is not held over the point but caught as it passes:
