@@ -496,15 +496,15 @@ class DTLandingController:
         for braking brought the ship to 6 m sinking at 1.8-2.5 m/s, and the ground met
         it 2-4 s later at 0.85-3 m/s; light seeds 50-99; without the lag, seed 73 was
         handed over at 7.7 m sinking at 2 m/s, its engines reversed, and touched down at
-        0.85 m/s), or, in the
-        terminal phase (T_eff frozen), when its pitch ``final_descent_pitch_lead`` seconds
-        ahead (theta + q lead) is beyond ``final_descent_pitch_guard``: over the last
-        seconds of a vanishing horizon a ship still high above the ground is brought down
-        by a plan that slams the attitude (light turbulence, seed 19: -19.6 deg and
-        0.91 m/s at the touchdown, 3 s after the handover at 6 m; seed 58: at -3.9 deg/s,
-        handed over on the pitch itself at -8.1 deg, it touched down at -15.3 deg and
-        1.27 m/s; on the pitch 2 s ahead it is handed over at -2.2 deg, 1.7 s earlier, and
-        touches down at 0.13 m/s). True when the final descent flies the ship at t."""
+        0.85 m/s), or, in the terminal phase (T_eff frozen), when its pitch
+        ``final_descent_pitch_lead`` seconds ahead (theta + q lead) is beyond
+        ``final_descent_pitch_guard``: over the last seconds of a vanishing horizon a ship
+        still high above the ground is brought down by a plan that slams the attitude
+        (light turbulence, seed 19: -19.6 deg and 0.91 m/s at the touchdown, 3 s after the
+        handover at 6 m; seed 58: at -3.9 deg/s, handed over on the pitch itself at -8.1
+        deg, it touched down at -15.3 deg and 1.27 m/s; on the pitch 2 s ahead it is
+        handed over at -2.2 deg, 1.7 s earlier, and touches down at 0.13 m/s). True when
+        the final descent flies the ship at t."""
         cfg = self.config
         drop_pending = self._drop_planned and not self._dropped
         if self._descent_from is not None or cfg.final_descent_rate <= 0.0 or drop_pending:

@@ -283,8 +283,10 @@ class TerminalDescent:
         else:
             # the wanted direction or its opposite (reversed thrust), whichever, within
             # the swivel's range, leaves the smaller force error (lift weighted)
+            mu = psi - theta
+            flip = mu + math.pi if mu < 0.0 else mu - math.pi
             best = math.inf
-            for cand in (psi - theta, psi - theta + (math.pi if psi < theta else -math.pi)):
+            for cand in (mu, flip):
                 cand = min(max(cand, lo), hi)
                 err = self._line_fit(cand + theta, fx_side, fup_side)[1]
                 if err < best:
