@@ -102,7 +102,8 @@ final_descent_braking: {value: 0.03, unit: m/s^2,
 # horizontal, forwards or backwards (reversed thrust when the force wanted points down); 0:
 # the line of the wanted force or its opposite, whichever fits better, down to a horizontal
 # push that lost the lift while the swivel slewed (light seed 98 touched down at 0.68 m/s).
-# Light seeds 0-99, sink <= 0.5 m/s: 98 of 100 -> 100; moderate 0-49: 24 -> 41 of 50
+# Light seeds 0-99, sink <= 0.5 m/s: 98 of 100 with the stopping lag alone, 100 with this;
+# moderate 0-49: 24 -> 41 of 50 (scratch ana.py; the campaign: 99 -> 100, 22 -> 39)
 final_descent_thrust_elevation: {value: 60, unit: deg}
 # the sink-rate envelope near the ground: the side pair corrects a sink beyond
 # flare_sink_rate + flare_rate x gear height at once (the plan knows no ground)
