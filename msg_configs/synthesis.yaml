@@ -80,14 +80,37 @@ final_descent_touch_rate: {value: 0.06, unit: m/s}
 final_descent_slope: {value: 0.04, unit: 1/s}
 final_descent_hover_height: {value: 1.5, unit: m,
                              note: "off the set distance it waits at this gear height"}
+final_descent_hover_time_constant: {value: 5, unit: s,
+                                    note: "set lower by a gust, it climbs back to the hover
+                                           height (before: it held the height it was at, and
+                                           each gust and timed drop set it lower)"}
+final_descent_climb_rate: {value: 0.3, unit: m/s}
 final_descent_catch_rate: {value: 0.3, unit: m/s,
                            note: "the largest sink of the drop from there, timed to meet
                                   the ground as the ship passes the set distance"}
+final_descent_catch_window: {value: 10, unit: s,
+                             note: "the timed drop begins at most this long before the ship
+                                    reaches the set distance (before: at any distance, and a
+                                    ship 80 m off crept down to the ground)"}
 final_descent_capture: {value: 4, unit: m}
-final_descent_patience: {value: 120, unit: s,
+# in gusts the envelope is faster and the capture radius wider: the descent's last metres
+# are flown in fewer seconds, in which the ship drifts less with the air. The calm values
+# above are blended towards these in proportion to the rms of the measured wind's deviations
+# from its running mean (over the gust window) divided by the gust reference, wholly at and
+# above it; in still air the calm values alone (the calm touchdown at most 0.1 m/s)
+final_descent_gusty_rate: {value: 0.4, unit: m/s}
+final_descent_gusty_touch_rate: {value: 0.12, unit: m/s}
+final_descent_gusty_slope: {value: 0.08, unit: 1/s}
+final_descent_gusty_capture: {value: 5, unit: m}
+final_descent_gust_reference: {value: 0.5, unit: m/s,
+                               note: "light turbulence reads 0.5-1 m/s (the hull-mean
+                                      gusts), still air 0; 0: the calm values always"}
+final_descent_gust_window: {value: 30, unit: s}
+final_descent_patience: {value: 200, unit: s,
                          note: "then the envelope wherever the ship is (without it, 8 of 50
                                 light landings hovered on to the time limit). Light seeds
-                                0-23: 40 s 8 within 5 m, 80 s 10, 120 s 11"}
+                                0-49 with the wait and envelope above: 120 s 31 within 5 m,
+                                200 s 38"}
 final_descent_position_frequency: {value: 0.125, unit: rad/s,
                                    note: "along-track loop, damping 1; 0.25 limit-cycles
                                           with the rate-limited swivel in calm air"}

@@ -12,7 +12,13 @@ import numpy as np
 import pytest
 
 from airship_dt_control.synthesis.controller import DTLandingController, SynthesisConfig
-from airship_dt_control.synthesis.descent import DescentSettings, sink_reference
+from airship_dt_control.synthesis.descent import (
+    DescentSettings,
+    GustMeter,
+    SinkEnvelope,
+    sink_branch,
+    sink_reference,
+)
 from airship_sim import dynamics as dyn
 from airship_sim.atmosphere import STANDARD_GRAVITY
 from airship_sim.scenario import load_scenario, scenario_dir
@@ -31,12 +37,13 @@ def _state(**values: float) -> np.ndarray:
     return x
 
 
-def _settings(**changes: float) -> DescentSettings:
-    base = dict(nominal_rate=0.25, touch_rate=0.06, slope=0.04, hover_height=1.5, catch_rate=0.3,
-                capture=4.0,
-                patience=40.0, time_constant=2.0, position_frequency=0.125, capture_frequency=0.25,
-                speed_cap=1.0, braking=0.03, pitch_gains=(0.0, 0.0),
-                thrust_elevation=math.radians(60.0))
+def _settings(**changes: object) -> DescentSettings:
+    base: dict[str, object] = dict(
+        calm=SinkEnvelope(0.25, 0.06, 0.04, 4.0), gusty=SinkEnvelope(0.4, 0.12, 0.08, 5.0),
+        gust_reference=0.5, hover_height=1.5, hover_time_constant=5.0, climb_rate=0.3,
+        catch_rate=0.3, catch_window=10.0, patience=40.0, time_constant=2.0,
+        position_frequency=0.125, capture_frequency=0.25, speed_cap=1.0, braking=0.03,
+        pitch_gains=(0.0, 0.0), thrust_elevation=math.radians(60.0))
     base.update(changes)
     return DescentSettings(**base)  # type: ignore[arg-type]
 
@@ -52,14 +59,86 @@ def test_the_sink_reference_catches_the_set_distance_as_the_ship_passes() -> Non
     for e, v in ((-20.0, 1.0), (20.0, 0.5), (-20.0, -0.5), (10.0, 0.0)):
         assert sink_reference(4.0, e, v, 0.0, s) == pytest.approx(env(4.0))
     assert sink_reference(1.5, 20.0, 0.5, 0.0, s) == 0.0   # moving away
-    assert sink_reference(1.0, -10.0, 0.01, 0.0, s) == 0.0  # nearly still
+    assert sink_reference(1.5, -10.0, 0.01, 0.0, s) == 0.0  # nearly still
     # from the hover height, closing: timed to meet the ground at the point
     assert sink_reference(1.0, -10.0, 1.0, 0.0, s) == pytest.approx(0.1)  # 10 s to go
-    assert sink_reference(1.0, 10.0, -0.5, 0.0, s) == pytest.approx(0.05)
+    assert sink_reference(1.0, 5.0, -0.5, 0.0, s) == pytest.approx(0.1)
     assert sink_reference(1.0, -6.0, 2.0, 0.0, s) == pytest.approx(0.3)  # the catch rate
     assert sink_reference(1.0, -5.0, 1.0, 0.0, s) == pytest.approx(0.2)  # 5 s to go
     # out of patience: the envelope wherever the ship is
     assert sink_reference(1.0, 10.0, 0.5, 40.0, s) == pytest.approx(env(1.0))
+
+
+def test_off_the_point_it_waits_at_the_hover_height_and_climbs_back_to_it() -> None:
+    s = _settings()
+    # closing, but more than catch_window (10 s) from the point: no timed drop yet
+    assert sink_branch(1.5, -30.0, 1.0, 0.0, s) == (0.0, "wait")
+    assert sink_branch(1.5, -9.0, 1.0, 0.0, s)[1] == "catch"
+    assert sink_branch(1.5, -30.0, 1.0, 0.0, _settings(catch_window=40.0))[1] == "catch"
+    # set 0.5 m low by a gust: climbs back with the 5 s time constant, at most 0.3 m/s
+    assert sink_branch(1.0, -30.0, 1.0, 0.0, s) == (pytest.approx(-0.1), "wait")
+    assert sink_branch(1.0, 20.0, 0.5, 0.0, s) == (pytest.approx(-0.1), "wait")
+    assert sink_branch(0.0, 20.0, 0.5, 0.0, s) == (pytest.approx(-0.3), "wait")
+
+
+def test_the_gust_meter_reads_the_rms_of_the_wind_about_its_running_mean() -> None:
+    meter = GustMeter(30.0)
+    s = _settings()
+    for k in range(3000):  # a steady 4 m/s head wind for 300 s: still air to the meter
+        meter.update(0.1 * k, -4.0, 0.0)
+    assert meter.level == 0.0
+    assert meter.envelope(s) == s.calm
+    # sines of 1.2 m/s (along) and 0.5 m/s (vertical) about it, 20 s and 7 s periods:
+    # rms sqrt(1.2^2 + 0.5^2) / sqrt 2 = 0.919 m/s, read to the exponential average's
+    # ripple and bias (window 30 s against periods of 7-20 s: a few per cent)
+    levels = []
+    for k in range(3000, 12000):
+        t = 0.1 * k
+        levels.append(meter.update(t, -4.0 + 1.2 * math.sin(2 * math.pi * t / 20.0),
+                                   0.5 * math.sin(2 * math.pi * t / 7.0)))
+    exact = math.hypot(1.2, 0.5) / math.sqrt(2.0)
+    assert np.mean(levels[-3000:]) == pytest.approx(exact, rel=0.05)
+    assert meter.envelope(s) == s.gusty  # wholly gusty above the 0.5 m/s reference
+    # half the reference: half-way between the calm and the gusty envelope
+    half = s.calm.blend(s.gusty, 0.5)
+    assert half.touch_rate == pytest.approx(0.09) and half.capture == pytest.approx(4.5)
+    assert half.at(1.0) == pytest.approx(min(0.325, 0.09 + 0.06))
+    assert meter.envelope(_settings(gust_reference=0.0)) == s.calm
+    with pytest.raises(ValueError, match="-1"):
+        GustMeter(-1.0)
+
+
+def test_the_sink_integral_does_not_wind_up_while_an_updraft_holds_the_lever_at_its_stop(
+) -> None:
+    law = DTLandingController(SC, CFG).descent
+    p = law.plant
+    still = dict(theta=0.0, q=0.0, x_e=p.target, side_swivel=math.pi / 2, ground_speed=0.0,
+                 gear_height=3.0, wind_u=-4.0)
+    for k in range(100):  # 10 s carried up at 1.5 m/s: the least lever cannot stop it
+        out = law.commands(0.1 * k, climb_rate=1.5, **still)
+        assert out["lever"] == p.lever_range[0]
+    # the updraft over, sinking as wanted (the calm envelope at 3 m): the heaviness on the
+    # side pair (level and still, so the rear engine asks nothing), no wound-up integral
+    # (with it, 10 s x 1.68 m/s: the lever at its stop again)
+    v_ref = min(0.25, 0.06 + 0.04 * 3.0)
+    out = law.commands(10.0, climb_rate=-v_ref, **still)
+    assert law.last_sink_reference == pytest.approx(v_ref)
+    assert out["lever"] == pytest.approx(p.heaviness / p.pair_thrust)
+
+
+def test_in_measured_gusts_the_final_descent_flies_the_gusty_envelope() -> None:
+    ctl = DTLandingController(SC, CFG)
+    x = _state(x_e=SC.landing.target_distance + 4.5, z_e=-15.0, mu_side=math.pi / 2)
+    gear = 15.0 - max(z for _, z in SC.vehicle.landing_gear.points)
+    ctl.final_descent(200.0, x)  # still air: the calm envelope, 4.5 m is off the point
+    assert ctl.descent.last_branch == "descend"
+    assert ctl.descent.last_sink_reference == pytest.approx(min(0.25, 0.06 + 0.04 * gear))
+    for k in range(900):  # 90 s of a 1 m/s along-track gust sine (rms 0.71 m/s)
+        ctl.gusts.update(0.1 * k, -4.0 + math.sin(0.1 * k), 0.0)
+    assert ctl.gusts.level > CFG.final_descent_gust_reference
+    ctl.final_descent(200.1, x)  # within the gusty capture radius (5 m), its envelope
+    assert ctl.descent.last_branch == "capture"
+    assert ctl.descent.last_sink_reference == pytest.approx(min(0.4, 0.12 + 0.08 * gear))
 
 
 def test_hover_over_the_target_asks_the_heaviness_less_the_sink_correction() -> None:

@@ -86,7 +86,7 @@ from airship_sim.scenario import Scenario, scenario_dir
 from airship_sim.simulation import segment_parameters
 from airship_sim.vehicle import MassProperties, VehicleConfig, added_masses, drop_tank
 
-from .descent import DescentPlant, DescentSettings, TerminalDescent
+from .descent import DescentPlant, DescentSettings, GustMeter, SinkEnvelope, TerminalDescent
 from .problem import LandingProblem, ProblemEvaluation, ProgramLayout, SynthesisWeights
 
 __all__ = ["CycleReport", "DTLandingController", "SynthesisConfig", "load_synthesis_config",
@@ -188,15 +188,29 @@ class SynthesisConfig:
     #: gear height) [m/s, 1/s] (:func:`~airship_dt_control.synthesis.descent.sink_reference`)
     final_descent_touch_rate: float = quantity("m/s", gt=0.0, le=2.0, default=0.06)
     final_descent_slope: float = quantity("1/s", ge=0.0, le=10.0, default=0.04)
-    #: off the set distance it waits at this gear height until the ship closes on it [m]
+    #: off the set distance it waits at this gear height until the ship closes on it [m],
+    #: set lower by a gust it climbs back with this time constant [s], at most this [m/s]
     final_descent_hover_height: float = quantity("m", ge=0.0, le=100.0, default=1.5)
+    final_descent_hover_time_constant: float = quantity("s", gt=0.0, le=600.0, default=5.0)
+    final_descent_climb_rate: float = quantity("m/s", ge=0.0, le=2.0, default=0.3)
     #: from there, the largest sink of its drop timed to meet the ground at the set
-    #: distance [m/s]
+    #: distance [m/s], begun at most this long before the ship reaches it [s]
     final_descent_catch_rate: float = quantity("m/s", ge=0.0, le=2.0, default=0.3)
+    final_descent_catch_window: float = quantity("s", ge=0.0, le=600.0, default=10.0)
     #: within this of the set distance it descends on the envelope [m]
     final_descent_capture: float = quantity("m", ge=0.0, le=1000.0, default=4.0)
+    #: the envelope and capture radius in gusts: the calm ones above blended towards these
+    #: in proportion to the measured gust rms over final_descent_gust_reference (wholly at
+    #: and above it; 0: the calm ones always), the rms of the measured wind's deviations
+    #: from its running mean over final_descent_gust_window [m/s, 1/s, m, m/s, s]
+    final_descent_gusty_rate: float = quantity("m/s", gt=0.0, le=2.0, default=0.4)
+    final_descent_gusty_touch_rate: float = quantity("m/s", gt=0.0, le=2.0, default=0.12)
+    final_descent_gusty_slope: float = quantity("1/s", ge=0.0, le=10.0, default=0.08)
+    final_descent_gusty_capture: float = quantity("m", ge=0.0, le=1000.0, default=5.0)
+    final_descent_gust_reference: float = quantity("m/s", ge=0.0, le=20.0, default=0.5)
+    final_descent_gust_window: float = quantity("s", gt=0.0, le=3600.0, default=30.0)
     #: after this long in the final descent it descends on the envelope wherever it is [s]
-    final_descent_patience: float = quantity("s", ge=0.0, le=3600.0, default=120.0)
+    final_descent_patience: float = quantity("s", ge=0.0, le=3600.0, default=200.0)
     #: closed-loop frequency of its along-track position loop (damping 1) [rad/s]
     final_descent_position_frequency: float = quantity("rad/s", gt=0.0, le=5.0,
                                                        default=0.125)
@@ -398,6 +412,9 @@ class DTLandingController:
         #: the final descent's law; its plant (masses after the drop, the side pair's
         #: thrust) is also the sink guard's
         self.descent = self._make_descent(final)
+        #: the gustiness of the measured wind (the air data, every cycle), which sets the
+        #: final descent's envelope (:meth:`GustMeter.envelope`)
+        self.gusts = GustMeter(self.config.final_descent_gust_window)
         #: the time the final descent took over before T_eff (:meth:`check_handover`:
         #: the gear below ``final_descent_height`` or its stopping height, or the pitch
         #: guard) [s]; None while the program flies
@@ -420,10 +437,18 @@ class DTLandingController:
             swivel_range=self._limits["mu"], rear_up=self._rear_down,
             lever_range=self._limits["lever"])
         settings = DescentSettings(
-            nominal_rate=cfg.final_descent_rate, touch_rate=cfg.final_descent_touch_rate,
-            slope=cfg.final_descent_slope, hover_height=cfg.final_descent_hover_height,
+            calm=SinkEnvelope(cfg.final_descent_rate, cfg.final_descent_touch_rate,
+                              cfg.final_descent_slope, cfg.final_descent_capture),
+            gusty=SinkEnvelope(cfg.final_descent_gusty_rate,
+                               cfg.final_descent_gusty_touch_rate,
+                               cfg.final_descent_gusty_slope, cfg.final_descent_gusty_capture),
+            gust_reference=cfg.final_descent_gust_reference,
+            hover_height=cfg.final_descent_hover_height,
+            hover_time_constant=cfg.final_descent_hover_time_constant,
+            climb_rate=cfg.final_descent_climb_rate,
             catch_rate=cfg.final_descent_catch_rate,
-            capture=cfg.final_descent_capture, patience=cfg.final_descent_patience,
+            catch_window=cfg.final_descent_catch_window,
+            patience=cfg.final_descent_patience,
             time_constant=cfg.final_descent_time_constant,
             position_frequency=cfg.final_descent_position_frequency,
             capture_frequency=cfg.final_descent_capture_frequency,
@@ -944,6 +969,7 @@ class DTLandingController:
             self.notify_ballast_drop()
         if info is not None and hasattr(info, "wind_u"):
             self._air_u = float(info.wind_u)
+            self.gusts.update(t, self._air_u, float(getattr(info, "wind_w", 0.0)))
         x = np.asarray(state, dtype=float)
         descending = self.a is not None and self.check_handover(t, x)
         due = self.a is None or (not descending and not self.in_hold(t) and (
@@ -989,7 +1015,8 @@ class DTLandingController:
         vals = self.descent.commands(
             t, theta=float(x[_THETA]), q=float(x[_Q]), x_e=float(x[_X_E]),
             side_swivel=float(x[_MU_SIDE]), climb_rate=hdot, ground_speed=v_g,
-            gear_height=self.problem.gear_height(x)[0], wind_u=self._air_u)
+            gear_height=self.problem.gear_height(x)[0], wind_u=self._air_u,
+            envelope=self.gusts.envelope(self.descent.settings))
         return self._clamped(vals)
 
     def sink_guard(self, state: FloatArray) -> float:

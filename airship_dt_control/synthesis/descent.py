@@ -98,13 +98,32 @@ at the hover height (10-12), or end on the patience (2).
 
 The sink reference (:func:`sink_reference`) times the touchdown. The ship follows the
 air's along-track motion, so it is not held over the point but caught as it passes:
-within ``final_descent_capture`` of the set distance it descends on the envelope
+within the capture radius of the set distance it descends on the envelope
 v_env(h) = min(v_f, v_0 + k h) (h the lowest gear's height); off the point it descends on
-the envelope to ``final_descent_hover_height`` and waits there; from that height, while
-the ship closes on the point, the sink is h |v_g| / |x_E - x_target| (at most
+the envelope to ``final_descent_hover_height`` and waits there, climbing back to it
+(time constant ``final_descent_hover_time_constant``, at most ``final_descent_climb_rate``)
+when a gust has set it lower; from that height, once the ship will reach the point within
+``final_descent_catch_window``, the sink is h |v_g| / |x_E - x_target| (at most
 ``final_descent_catch_rate``, or v_env if larger), so the gear meets the ground as the
-ship reaches the point. After
-``final_descent_patience`` seconds in the descent: the envelope, wherever the ship is.
+ship reaches the point. After ``final_descent_patience`` seconds in the descent: the
+envelope, wherever the ship is.
+
+Session 9 (scratch ``ana.py`` on light seeds 0-49; sink at most 0.5 m/s / within 5 m /
+within all limits, 50/23/12 before): the wait used to hold whatever height the ship had,
+and the timed drop began at any distance (a ship 80 m off crept down at 0.02 m/s), so each
+gust and each drop abandoned set the ship lower until the ground met it far from the
+point: 10 of 11 timed drops and 10 of 13 waits ended more than 5 m off, while all 18
+touchdowns that ended in the capture radius were within 5 m. The wait that climbs back and
+the catch window alone gave 49/25/11 with 27 ends on the patience; with the capture radius
+at 6 m, 50/21/12. What the capture radius needs is fewer seconds near the ground, in which
+the ship drifts with the air: an envelope of v_f 0.4, v_0 0.12, k 0.08 (0.12-0.24 m/s over
+the last 1.5 m instead of 0.06-0.12) and a 6 m radius gave 50/31/16; 5 m and a patience of
+200 s instead of 120 s, 49/38/18, every touchdown in the capture radius within 5 m. That
+envelope touches down at about 0.12 m/s and breaks the calm landing's 0.1 m/s, so it is
+the gusty one (``final_descent_gusty_*``): :class:`GustMeter` measures the rms of the air
+data's deviations from their running mean (light turbulence reads 0.5-1 m/s in the hull's
+mean, still air exactly 0), and the envelope is the calm one blended towards the gusty one
+in proportion to that rms over ``final_descent_gust_reference``.
 """
 
 from __future__ import annotations
@@ -112,8 +131,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["BRANCHES", "DescentPlant", "DescentSettings", "TerminalDescent", "sink_branch",
-           "sink_reference"]
+__all__ = ["BRANCHES", "DescentPlant", "DescentSettings", "GustMeter", "SinkEnvelope",
+           "TerminalDescent", "sink_branch", "sink_reference"]
 
 #: integral time of the pitch hold's trim integral [s]
 PITCH_INTEGRAL_TIME = 10.0
@@ -126,16 +145,82 @@ BRANCHES = ("patience", "capture", "closing", "catch", "descend", "wait")
 
 
 @dataclass(frozen=True)
+class SinkEnvelope:
+    """The sink envelope v_env(h) = min(rate, touch_rate + slope h) [m/s, down], flown
+    within ``capture`` [m] of the set distance (h the lowest gear's height [m])."""
+
+    rate: float          # v_f, the envelope's cap [m/s]
+    touch_rate: float    # v_0, the envelope at the ground [m/s]
+    slope: float         # k, its growth with gear height [1/s]
+    capture: float       # along-track radius of the envelope descent [m]
+
+    def at(self, gear_height: float) -> float:
+        """v_env at the lowest gear's height [m] (0 below the ground) [m/s]."""
+        return min(self.rate, self.touch_rate + self.slope * max(gear_height, 0.0))
+
+    def blend(self, other: SinkEnvelope, weight: float) -> SinkEnvelope:
+        """Each number (1 - weight) of this one's plus weight of ``other``'s."""
+        w = min(max(weight, 0.0), 1.0)
+
+        def mix(a: float, b: float) -> float:
+            return a + w * (b - a)
+
+        return SinkEnvelope(mix(self.rate, other.rate), mix(self.touch_rate, other.touch_rate),
+                            mix(self.slope, other.slope), mix(self.capture, other.capture))
+
+
+class GustMeter:
+    """The gustiness of the measured wind: the rms [m/s] of its deviations, along the
+    track and vertical (earth axes), from their running means, both exponential averages
+    over ``window`` [s]. Still air, or a steady wind, reads 0."""
+
+    def __init__(self, window: float) -> None:
+        if not window > 0.0:
+            raise ValueError(f"gust window must be > 0 s, got {window!r}")
+        self.window = window
+        self._last: float | None = None
+        self._mean = [0.0, 0.0]
+        self._var = [0.0, 0.0]
+
+    def update(self, t: float, wind_u: float, wind_w: float) -> float:
+        """Take the wind measured at t [s] (earth axes [m/s]); return :attr:`level`."""
+        if self._last is None:
+            self._mean = [wind_u, wind_w]
+        else:
+            a = min(max(t - self._last, 0.0) / self.window, 1.0)
+            for i, v in enumerate((wind_u, wind_w)):
+                d = v - self._mean[i]
+                self._mean[i] += a * d
+                self._var[i] += a * (d * d - self._var[i])
+        self._last = t
+        return self.level
+
+    @property
+    def level(self) -> float:
+        """sqrt(var_u + var_w) [m/s]."""
+        return math.sqrt(self._var[0] + self._var[1])
+
+    def envelope(self, s: DescentSettings) -> SinkEnvelope:
+        """The envelope for the gustiness measured: ``s.calm`` blended towards
+        ``s.gusty`` in proportion to level / gust_reference, wholly at and above it."""
+        if s.gust_reference <= 0.0:
+            return s.calm
+        return s.calm.blend(s.gusty, self.level / s.gust_reference)
+
+
+@dataclass(frozen=True)
 class DescentSettings:
     """The terminal descent's settings (the ``final_descent_*`` keys of
     ``msg_configs/synthesis.yaml``; SI units)."""
 
-    nominal_rate: float            # v_f, the envelope's cap [m/s]
-    touch_rate: float              # v_0, the envelope at the ground [m/s]
-    slope: float                   # k, the envelope's growth with gear height [1/s]
+    calm: SinkEnvelope             # the envelope in still air
+    gusty: SinkEnvelope            # ... at and above gust_reference
+    gust_reference: float          # measured gust rms of the gusty envelope (0: calm) [m/s]
     hover_height: float            # gear height at which it waits off the point [m]
+    hover_time_constant: float     # of its return to that height, pushed down [s]
+    climb_rate: float              # its largest climb back to that height [m/s]
     catch_rate: float              # largest sink of the timed drop from there [m/s]
-    capture: float                 # along-track radius of the envelope descent [m]
+    catch_window: float            # the drop starts this long before the point at most [s]
     patience: float                # after this long in the descent, the envelope [s]
     time_constant: float           # tau of the sink-rate loop [s]
     position_frequency: float      # w of the along-track loop [rad/s]
@@ -171,37 +256,44 @@ class DescentPlant:
 
 
 def sink_reference(gear_height: float, along_track_error: float, ground_speed: float,
-                   elapsed: float, s: DescentSettings) -> float:
+                   elapsed: float, s: DescentSettings,
+                   envelope: SinkEnvelope | None = None) -> float:
     """The wanted sink rate v_ref [m/s, positive down] of the terminal descent.
 
     gear_height: the lowest gear's height above the field [m]; along_track_error:
     x_E - x_target [m]; ground_speed: dx_E/dt [m/s]; elapsed: time since the descent
-    began [s]. See the module docstring and :func:`sink_branch`.
+    began [s]; envelope: the one for the gusts measured (:meth:`GustMeter.envelope`;
+    None: ``s.calm``). See the module docstring and :func:`sink_branch`.
     """
-    return sink_branch(gear_height, along_track_error, ground_speed, elapsed, s)[0]
+    return sink_branch(gear_height, along_track_error, ground_speed, elapsed, s, envelope)[0]
 
 
 def sink_branch(gear_height: float, along_track_error: float, ground_speed: float,
-                elapsed: float, s: DescentSettings) -> tuple[float, str]:
+                elapsed: float, s: DescentSettings,
+                envelope: SinkEnvelope | None = None) -> tuple[float, str]:
     """:func:`sink_reference` [m/s] and the case that gave it, one of :data:`BRANCHES`:
     ``patience`` (the envelope, the wait over), ``capture`` (the envelope within the
     capture radius), ``closing`` (the envelope down to the hover height, closing on the
-    point), ``catch`` (the timed drop from there), ``descend`` (the envelope down to the
-    hover height, off the point) and ``wait`` (holding the hover height)."""
+    point), ``catch`` (the timed drop from there, at most ``catch_window`` before the
+    point), ``descend`` (the envelope down to the hover height, off the point) and
+    ``wait`` (holding the hover height: climbing back to it, at most ``climb_rate``,
+    when a gust has set the ship lower)."""
+    env = s.calm if envelope is None else envelope
     h = max(gear_height, 0.0)
-    envelope = min(s.nominal_rate, s.touch_rate + s.slope * h)
+    rate = env.at(h)
     if elapsed >= s.patience:
-        return envelope, "patience"
-    if abs(along_track_error) <= s.capture:
-        return envelope, "capture"
-    if along_track_error * ground_speed < 0.0 and abs(ground_speed) > _CLOSING_SPEED:
+        return rate, "patience"
+    if abs(along_track_error) <= env.capture:
+        return rate, "capture"
+    closing = along_track_error * ground_speed < 0.0 and abs(ground_speed) > _CLOSING_SPEED
+    if h > s.hover_height:
+        return rate, "closing" if closing else "descend"
+    if closing:
         arrival = abs(along_track_error) / abs(ground_speed)  # [s] to the set distance
-        # down to the hover height at once, from there timed to meet the ground there
-        if h > s.hover_height:
-            return envelope, "closing"
-        return min(h / arrival, max(envelope, s.catch_rate)), "catch"
-    # moving away, or nearly still, off the point: down to the hover height and wait
-    return (envelope, "descend") if h > s.hover_height else (0.0, "wait")
+        if arrival <= s.catch_window:  # timed to meet the ground there
+            return min(h / arrival, max(rate, s.catch_rate)), "catch"
+    # moving away, nearly still or still far off: hold the hover height
+    return max((h - s.hover_height) / s.hover_time_constant, -s.climb_rate), "wait"
 
 
 class TerminalDescent:
@@ -214,9 +306,11 @@ class TerminalDescent:
         self.start: float | None = None    # time of the first call [s]
         self._last: float | None = None    # time of the last call [s]
         self._sink_integral = 0.0          # [m]
+        self._lever_stop = 0               # -1 / +1: the side lever at its least / most
         self._pitch_integral = 0.0         # [rad s]
         self.last_sink_reference = math.nan  # [m/s], for reports and tests
         self.last_branch = ""                # its case (:func:`sink_branch`)
+        self.last_envelope = settings.calm   # the envelope of the last call
 
     def _line_fit(self, phi: float, f_x: float, f_up: float) -> tuple[float, float]:
         """The side lever whose thrust along the line phi (earth axes, from the forward
@@ -232,13 +326,15 @@ class TerminalDescent:
 
     def commands(self, t: float, *, theta: float, q: float, x_e: float, side_swivel: float,
                  climb_rate: float, ground_speed: float, gear_height: float,
-                 wind_u: float) -> dict[str, float]:
+                 wind_u: float, envelope: SinkEnvelope | None = None) -> dict[str, float]:
         """Channel values at t (unclamped; the caller limits them to the actuators).
 
         theta [rad] pitch, q [rad/s] pitch rate, x_e [m] along-track position,
         side_swivel [rad] the side pair's actual swivel, climb_rate dh/dt [m/s],
         ground_speed dx_E/dt [m/s], gear_height [m] the lowest gear's height, wind_u
-        [m/s] the along-track wind (earth axes; a head wind is negative). Returns
+        [m/s] the along-track wind (earth axes; a head wind is negative), envelope the
+        sink envelope for the gusts measured (:meth:`GustMeter.envelope`; None: the calm
+        one). Returns
         ``mu``, ``lever``, ``elevator`` and ``rear_lever`` (the rear engine at
         ``plant.rear_up``).
         """
@@ -248,16 +344,23 @@ class TerminalDescent:
         dt = 0.0 if self._last is None else max(t - self._last, 0.0)
         self._last = t
         err_x = x_e - p.target
+        env = s.calm if envelope is None else envelope
+        self.last_envelope = env
         v_ref, self.last_branch = sink_branch(gear_height, err_x, ground_speed,
-                                              t - self.start, s)
+                                              t - self.start, s, env)
         self.last_sink_reference = v_ref
         err_v = v_ref + climb_rate  # > 0: sinking slower than wanted
-        self._sink_integral = min(max(self._sink_integral + err_v * dt, -20.0), 20.0)
+        # conditional integration (anti-windup): not further into the side lever's stop,
+        # or the integral wound up while a gust held the lever there drives the ship
+        # after the gust (an updraft that lifted the ship at the least lever to 5 m
+        # dropped it at 1.5 m/s once it ended: moderate seed 1)
+        if not (self._lever_stop < 0 < err_v or err_v < 0 < self._lever_stop):
+            self._sink_integral = min(max(self._sink_integral + err_v * dt, -20.0), 20.0)
         self._pitch_integral = min(max(self._pitch_integral + theta * dt, -2.0), 2.0)
         tau = s.time_constant
         f_up = p.heaviness - p.mass_z * (err_v + self._sink_integral / (4.0 * tau)) / tau
         w = s.position_frequency
-        if abs(err_x) <= s.capture:
+        if abs(err_x) <= env.capture:
             w = max(w, s.capture_frequency)
         airspeed = ground_speed - wind_u  # along the track, air relative
         drag = 0.5 * p.air_density * p.drag_area * airspeed * abs(airspeed)
@@ -293,4 +396,6 @@ class TerminalDescent:
                     best, mu_cmd = err, cand
         # the lever for the swivel's actual angle
         lever = self._line_fit(side_swivel + theta, fx_side, fup_side)[0]
+        lo_lever, hi_lever = p.lever_range
+        self._lever_stop = -1 if lever <= lo_lever else (1 if lever >= hi_lever else 0)
         return {"mu": mu_cmd, "lever": lever, "elevator": 0.0, "rear_lever": rear_lever}
