@@ -27,3 +27,8 @@ class ConfigError(AirshipSimError, ValueError):
         self.key = key
         self.expected = expected
         super().__init__(f"{file}: {key or '<top level>'}: {expected}")
+
+    def __reduce__(self) -> tuple[type[ConfigError], tuple[str, str, str]]:
+        # rebuilt from its three parts, so that it crosses a process pool intact (the
+        # default pickling passes the joined message alone, and unpickling then fails)
+        return (type(self), (self.file, self.key, self.expected))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pickle
 from pathlib import Path
 
 import pytest
@@ -35,3 +36,16 @@ def test_a_mistake_names_the_file_and_the_key(tmp_path: Path, old: str, new: str
     with pytest.raises(ConfigError) as err:
         load_synthesis_config(bad)
     assert str(bad) in str(err.value) and key in str(err.value)
+
+
+def test_a_config_error_crosses_a_process_pool_intact(tmp_path: Path) -> None:
+    # the campaign runs its landings in worker processes: an error raised there is pickled
+    bad = tmp_path / "synthesis.yaml"
+    bad.write_text(FILE.read_text().replace("final_descent_commit_height:",
+                                            "final_descent_commit_heigth:"))
+    with pytest.raises(ConfigError) as err:
+        load_synthesis_config(bad)
+    back = pickle.loads(pickle.dumps(err.value))
+    assert type(back) is ConfigError and str(back) == str(err.value)
+    assert (back.file, back.key) == (err.value.file, err.value.key)
+    assert "final_descent_commit_heigth" in str(back)
