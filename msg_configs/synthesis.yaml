@@ -93,6 +93,11 @@ final_descent_catch_window: {value: 10, unit: s,
                                     reaches the set distance (before: at any distance, and a
                                     ship 80 m off crept down to the ground)"}
 final_descent_capture: {value: 4, unit: m}
+final_descent_commit_height: {value: 0.3, unit: m,
+                              note: "the gear once below it within the capture radius, the
+                                     envelope to the ground wherever the ship drifts (light
+                                     seeds 3 and 42 left the radius 8-12 cm up, climbed
+                                     back to the hover height and ended 113-150 m off)"}
 # in gusts the envelope is faster and the capture radius wider: the descent's last metres
 # are flown in fewer seconds, in which the ship drifts less with the air. The calm values
 # above are blended towards these in proportion to the rms of the measured wind's deviations

@@ -41,8 +41,8 @@ def _settings(**changes: object) -> DescentSettings:
     base: dict[str, object] = dict(
         calm=SinkEnvelope(0.25, 0.06, 0.04, 4.0), gusty=SinkEnvelope(0.4, 0.12, 0.08, 5.0),
         gust_reference=0.5, hover_height=1.5, hover_time_constant=5.0, climb_rate=0.3,
-        catch_rate=0.3, catch_window=10.0, patience=40.0, time_constant=2.0,
-        position_frequency=0.125, capture_frequency=0.25, speed_cap=1.0, braking=0.03,
+        catch_rate=0.3, catch_window=10.0, commit_height=0.3, patience=40.0,
+        time_constant=2.0, position_frequency=0.125, capture_frequency=0.25, speed_cap=1.0, braking=0.03,
         pitch_gains=(0.0, 0.0), thrust_elevation=math.radians(60.0))
     base.update(changes)
     return DescentSettings(**base)  # type: ignore[arg-type]
@@ -79,6 +79,24 @@ def test_off_the_point_it_waits_at_the_hover_height_and_climbs_back_to_it() -> N
     assert sink_branch(1.0, -30.0, 1.0, 0.0, s) == (pytest.approx(-0.1), "wait")
     assert sink_branch(1.0, 20.0, 0.5, 0.0, s) == (pytest.approx(-0.1), "wait")
     assert sink_branch(0.0, 20.0, 0.5, 0.0, s) == (pytest.approx(-0.3), "wait")
+
+
+def test_once_low_in_the_capture_radius_the_descent_is_committed() -> None:
+    law = DTLandingController(SC, CFG).descent
+    p = law.plant
+    kw = dict(theta=0.0, q=0.0, side_swivel=math.pi / 2, climb_rate=-0.1, ground_speed=-1.5,
+              wind_u=-4.0)
+    law.commands(0.0, x_e=p.target - 3.0, gear_height=0.5, **kw)
+    assert law.last_branch == "capture" and not law.committed
+    law.commands(0.1, x_e=p.target - 3.5, gear_height=0.25, **kw)
+    assert law.committed
+    # drifted out of the radius, 10 cm up: on down the envelope, not back up to 1.5 m
+    law.commands(0.2, x_e=p.target - 6.0, gear_height=0.1, **kw)
+    assert law.last_branch == "committed"
+    assert law.last_sink_reference == pytest.approx(0.06 + 0.04 * 0.1)
+    fresh = DTLandingController(SC, CFG).descent
+    fresh.commands(0.0, x_e=p.target - 6.0, gear_height=0.1, **kw)
+    assert fresh.last_branch == "wait" and fresh.last_sink_reference < 0.0
 
 
 def test_the_gust_meter_reads_the_rms_of_the_wind_about_its_running_mean() -> None:

@@ -197,6 +197,9 @@ class SynthesisConfig:
     #: distance [m/s], begun at most this long before the ship reaches it [s]
     final_descent_catch_rate: float = quantity("m/s", ge=0.0, le=2.0, default=0.3)
     final_descent_catch_window: float = quantity("s", ge=0.0, le=600.0, default=10.0)
+    #: the lowest gear once below this within the capture radius, the envelope to the
+    #: ground wherever the ship drifts [m]
+    final_descent_commit_height: float = quantity("m", ge=0.0, le=100.0, default=0.3)
     #: within this of the set distance it descends on the envelope [m]
     final_descent_capture: float = quantity("m", ge=0.0, le=1000.0, default=4.0)
     #: the envelope and capture radius in gusts: the calm ones above blended towards these
@@ -448,6 +451,7 @@ class DTLandingController:
             climb_rate=cfg.final_descent_climb_rate,
             catch_rate=cfg.final_descent_catch_rate,
             catch_window=cfg.final_descent_catch_window,
+            commit_height=cfg.final_descent_commit_height,
             patience=cfg.final_descent_patience,
             time_constant=cfg.final_descent_time_constant,
             position_frequency=cfg.final_descent_position_frequency,

@@ -141,7 +141,7 @@ LIFT_WEIGHT = 3.0
 #: ground speeds below this do not count as closing on the set distance [m/s]
 _CLOSING_SPEED = 0.05
 #: the cases of the sink reference (:func:`sink_branch`)
-BRANCHES = ("patience", "capture", "closing", "catch", "descend", "wait")
+BRANCHES = ("patience", "committed", "capture", "closing", "catch", "descend", "wait")
 
 
 @dataclass(frozen=True)
@@ -221,6 +221,7 @@ class DescentSettings:
     climb_rate: float              # its largest climb back to that height [m/s]
     catch_rate: float              # largest sink of the timed drop from there [m/s]
     catch_window: float            # the drop starts this long before the point at most [s]
+    commit_height: float           # below it in the capture radius: the envelope for good [m]
     patience: float                # after this long in the descent, the envelope [s]
     time_constant: float           # tau of the sink-rate loop [s]
     position_frequency: float      # w of the along-track loop [rad/s]
@@ -257,22 +258,25 @@ class DescentPlant:
 
 def sink_reference(gear_height: float, along_track_error: float, ground_speed: float,
                    elapsed: float, s: DescentSettings,
-                   envelope: SinkEnvelope | None = None) -> float:
+                   envelope: SinkEnvelope | None = None, committed: bool = False) -> float:
     """The wanted sink rate v_ref [m/s, positive down] of the terminal descent.
 
     gear_height: the lowest gear's height above the field [m]; along_track_error:
     x_E - x_target [m]; ground_speed: dx_E/dt [m/s]; elapsed: time since the descent
     began [s]; envelope: the one for the gusts measured (:meth:`GustMeter.envelope`;
-    None: ``s.calm``). See the module docstring and :func:`sink_branch`.
+    None: ``s.calm``); committed: the gear has been below ``commit_height`` in the capture
+    radius. See the module docstring and :func:`sink_branch`.
     """
-    return sink_branch(gear_height, along_track_error, ground_speed, elapsed, s, envelope)[0]
+    return sink_branch(gear_height, along_track_error, ground_speed, elapsed, s, envelope,
+                       committed)[0]
 
 
 def sink_branch(gear_height: float, along_track_error: float, ground_speed: float,
-                elapsed: float, s: DescentSettings,
-                envelope: SinkEnvelope | None = None) -> tuple[float, str]:
+                elapsed: float, s: DescentSettings, envelope: SinkEnvelope | None = None,
+                committed: bool = False) -> tuple[float, str]:
     """:func:`sink_reference` [m/s] and the case that gave it, one of :data:`BRANCHES`:
-    ``patience`` (the envelope, the wait over), ``capture`` (the envelope within the
+    ``patience`` (the envelope, the wait over), ``committed`` (the envelope, the gear
+    once below ``commit_height`` in the capture radius), ``capture`` (the envelope within the
     capture radius), ``closing`` (the envelope down to the hover height, closing on the
     point), ``catch`` (the timed drop from there, at most ``catch_window`` before the
     point), ``descend`` (the envelope down to the hover height, off the point) and
@@ -283,6 +287,8 @@ def sink_branch(gear_height: float, along_track_error: float, ground_speed: floa
     rate = env.at(h)
     if elapsed >= s.patience:
         return rate, "patience"
+    if committed:
+        return rate, "committed"
     if abs(along_track_error) <= env.capture:
         return rate, "capture"
     closing = along_track_error * ground_speed < 0.0 and abs(ground_speed) > _CLOSING_SPEED
@@ -311,6 +317,10 @@ class TerminalDescent:
         self.last_sink_reference = math.nan  # [m/s], for reports and tests
         self.last_branch = ""                # its case (:func:`sink_branch`)
         self.last_envelope = settings.calm   # the envelope of the last call
+        #: the gear has been below commit_height in the capture radius: the envelope to
+        #: the ground wherever the ship goes (a ship 8 cm up that drifted out of the radius
+        #: climbed back to the hover height and touched down 150 m off: light seed 42)
+        self.committed = False
 
     def _line_fit(self, phi: float, f_x: float, f_up: float) -> tuple[float, float]:
         """The side lever whose thrust along the line phi (earth axes, from the forward
@@ -346,8 +356,10 @@ class TerminalDescent:
         err_x = x_e - p.target
         env = s.calm if envelope is None else envelope
         self.last_envelope = env
+        if gear_height <= s.commit_height and abs(err_x) <= env.capture:
+            self.committed = True
         v_ref, self.last_branch = sink_branch(gear_height, err_x, ground_speed,
-                                              t - self.start, s, env)
+                                              t - self.start, s, env, self.committed)
         self.last_sink_reference = v_ref
         err_v = v_ref + climb_rate  # > 0: sinking slower than wanted
         # conditional integration (anti-windup): not further into the side lever's stop,
