@@ -93,6 +93,14 @@ final_descent_catch_window: {value: 10, unit: s,
                                     reaches the set distance (before: at any distance, and a
                                     ship 80 m off crept down to the ground)"}
 final_descent_capture: {value: 4, unit: m}
+final_descent_capture_lead: {value: 1, unit: "1",
+                             note: "a ship leaving the set distance is captured on the
+                                    along-track error predicted at touchdown, the error now +
+                                    lead x ground speed x the envelope's time to the ground:
+                                    it does not begin a descent that would end outside the
+                                    radius. Light seeds 0-49 (scratch ana.py, sink / 5 m /
+                                    all limits): 0 50/44/20, 0.5 and 1 50/44/23; the lead on
+                                    closing ships too: 0.5 50/41/25, 1 50/37/24"}
 final_descent_commit_height: {value: 0.3, unit: m,
                               note: "the gear once below it within the capture radius, the
                                      envelope to the ground wherever the ship drifts (light

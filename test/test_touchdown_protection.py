@@ -41,9 +41,10 @@ def _settings(**changes: object) -> DescentSettings:
     base: dict[str, object] = dict(
         calm=SinkEnvelope(0.25, 0.06, 0.04, 4.0), gusty=SinkEnvelope(0.4, 0.12, 0.08, 5.0),
         gust_reference=0.5, hover_height=1.5, hover_time_constant=5.0, climb_rate=0.3,
-        catch_rate=0.3, catch_window=10.0, commit_height=0.3, patience=40.0,
-        time_constant=2.0, position_frequency=0.125, capture_frequency=0.25, speed_cap=1.0, braking=0.03,
-        pitch_gains=(0.0, 0.0), thrust_elevation=math.radians(60.0))
+        catch_rate=0.3, catch_window=10.0, commit_height=0.3, capture_lead=1.0,
+        patience=40.0, time_constant=2.0, position_frequency=0.125, capture_frequency=0.25,
+        speed_cap=1.0, braking=0.03, pitch_gains=(0.0, 0.0),
+        thrust_elevation=math.radians(60.0))
     base.update(changes)
     return DescentSettings(**base)  # type: ignore[arg-type]
 
@@ -82,7 +83,8 @@ def test_off_the_point_it_waits_at_the_hover_height_and_climbs_back_to_it() -> N
 
 
 def test_once_low_in_the_capture_radius_the_descent_is_committed() -> None:
-    law = DTLandingController(SC, CFG).descent
+    cfg = dataclasses.replace(CFG, final_descent_capture_lead=0.0)  # the radius about x_E
+    law = DTLandingController(SC, cfg).descent
     p = law.plant
     kw = dict(theta=0.0, q=0.0, side_swivel=math.pi / 2, climb_rate=-0.1, ground_speed=-1.5,
               wind_u=-4.0)
@@ -94,9 +96,42 @@ def test_once_low_in_the_capture_radius_the_descent_is_committed() -> None:
     law.commands(0.2, x_e=p.target - 6.0, gear_height=0.1, **kw)
     assert law.last_branch == "committed"
     assert law.last_sink_reference == pytest.approx(0.06 + 0.04 * 0.1)
-    fresh = DTLandingController(SC, CFG).descent
+    fresh = DTLandingController(SC, cfg).descent
     fresh.commands(0.0, x_e=p.target - 6.0, gear_height=0.1, **kw)
     assert fresh.last_branch == "wait" and fresh.last_sink_reference < 0.0
+
+
+@pytest.mark.parametrize("h", [0.0, 0.2, 1.5, 3.0, 6.0, 20.0])
+@pytest.mark.parametrize("env", [SinkEnvelope(0.25, 0.06, 0.04, 4.0),
+                                 SinkEnvelope(0.4, 0.12, 0.08, 5.0),
+                                 SinkEnvelope(0.3, 0.1, 0.0, 4.0),
+                                 SinkEnvelope(0.05, 0.1, 0.2, 4.0)])
+def test_the_envelopes_time_to_the_ground_matches_its_integration(env: SinkEnvelope,
+                                                                  h: float) -> None:
+    from scipy.integrate import solve_ivp
+
+    ground = lambda t, y: y[0]  # noqa: E731
+    ground.terminal = True  # type: ignore[attr-defined]
+    sol = solve_ivp(lambda t, y: [-env.at(y[0])], (0.0, 1e4), [h + 1e-12], events=ground,
+                    method="DOP853", rtol=1e-12, atol=1e-14)
+    expected = sol.t_events[0][0] if h > 0.0 else 0.0
+    assert env.time_to_ground(h) == pytest.approx(expected, rel=1e-8, abs=1e-9)
+
+
+def test_a_ship_leaving_the_point_is_captured_on_its_predicted_touchdown() -> None:
+    env = SinkEnvelope(0.4, 0.12, 0.08, 5.0)
+    t_down = env.time_to_ground(1.5)  # 8.7 s
+    s = _settings(capture_lead=1.0)
+    # 3 m past the point, leaving at 0.5 m/s: it would meet the ground 7.3 m past it
+    assert sink_branch(1.5, 3.0, 0.5, 0.0, s, env) == (0.0, "wait")
+    assert sink_branch(1.5, 3.0, 0.5, 0.0, _settings(capture_lead=0.0), env)[1] == "capture"
+    # half the lead: 3 + 2.2 m, still outside; at 0.3 m/s 3 + 1.3 m, inside
+    assert sink_branch(1.5, 3.0, 0.5, 0.0, _settings(capture_lead=0.5), env)[1] == "wait"
+    assert 3.0 + 0.5 * 0.3 * t_down < 5.0
+    assert sink_branch(1.5, 3.0, 0.3, 0.0, _settings(capture_lead=0.5), env)[1] == "capture"
+    # closing on the point, no lead: 4 m short at 1 m/s is captured, 8 m short is not
+    assert sink_branch(1.5, -4.0, 1.0, 0.0, s, env)[1] == "capture"
+    assert sink_branch(1.5, -8.0, 1.0, 0.0, s, env)[1] == "catch"
 
 
 def test_the_gust_meter_reads_the_rms_of_the_wind_about_its_running_mean() -> None:

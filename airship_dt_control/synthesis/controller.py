@@ -200,6 +200,10 @@ class SynthesisConfig:
     #: the lowest gear once below this within the capture radius, the envelope to the
     #: ground wherever the ship drifts [m]
     final_descent_commit_height: float = quantity("m", ge=0.0, le=100.0, default=0.3)
+    #: leaving the set distance, the capture radius tested on x_E - x_target + lead v_g
+    #: (the envelope's time to the ground), the along-track error predicted at touchdown
+    #: (0: the error now) [1]
+    final_descent_capture_lead: float = quantity("1", ge=0.0, le=2.0, default=1.0)
     #: within this of the set distance it descends on the envelope [m]
     final_descent_capture: float = quantity("m", ge=0.0, le=1000.0, default=4.0)
     #: the envelope and capture radius in gusts: the calm ones above blended towards these
@@ -452,6 +456,7 @@ class DTLandingController:
             catch_rate=cfg.final_descent_catch_rate,
             catch_window=cfg.final_descent_catch_window,
             commit_height=cfg.final_descent_commit_height,
+            capture_lead=cfg.final_descent_capture_lead,
             patience=cfg.final_descent_patience,
             time_constant=cfg.final_descent_time_constant,
             position_frequency=cfg.final_descent_position_frequency,

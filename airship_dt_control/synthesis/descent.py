@@ -123,7 +123,17 @@ envelope touches down at about 0.12 m/s and breaks the calm landing's 0.1 m/s, s
 the gusty one (``final_descent_gusty_*``): :class:`GustMeter` measures the rms of the air
 data's deviations from their running mean (light turbulence reads 0.5-1 m/s in the hull's
 mean, still air exactly 0), and the envelope is the calm one blended towards the gusty one
-in proportion to that rms over ``final_descent_gust_reference``.
+in proportion to that rms over ``final_descent_gust_reference``. Then the sink integral
+stopped at the side lever's stops (an updraft that held the lever at its least had wound
+it up, and the ship fell at 1.5 m/s after it: moderate 31/15/6 -> 41/18/6, light
+49/38/18 -> 50/45/20). Two rules for a ship that leaves the radius: once the gear has been
+below ``final_descent_commit_height`` in it, the envelope goes on to the ground wherever
+the ship drifts (light seeds 3 and 42 were 8-12 cm up as they left it, climbed back to the
+hover height and ended 113-150 m off; 50/44/20, seed 38 now committed at the radius' edge
+and 6.4 m off); and a ship leaving the point is tested on the along-track error predicted
+at touchdown, x_E - x_target + ``final_descent_capture_lead`` v_g (the envelope's time to
+the ground), so that it does not begin a descent that ends outside the radius (50/44/23;
+the same lead on closing ships lost within 5 m: 50/37/24).
 """
 
 from __future__ import annotations
@@ -157,6 +167,18 @@ class SinkEnvelope:
     def at(self, gear_height: float) -> float:
         """v_env at the lowest gear's height [m] (0 below the ground) [m/s]."""
         return min(self.rate, self.touch_rate + self.slope * max(gear_height, 0.0))
+
+    def time_to_ground(self, gear_height: float) -> float:
+        """The time [s] the envelope takes from the gear height [m] to the ground: at the
+        cap v_f down to h_f = (v_f - v_0) / k, then ln((v_0 + k h) / v_0) / k."""
+        h = max(gear_height, 0.0)
+        v0, k, vf = self.touch_rate, self.slope, self.rate
+        if k <= 0.0 or vf <= v0:
+            return h / min(v0, vf)
+        h_cap = (vf - v0) / k
+        if h <= h_cap:
+            return math.log((v0 + k * h) / v0) / k
+        return (h - h_cap) / vf + math.log(vf / v0) / k
 
     def blend(self, other: SinkEnvelope, weight: float) -> SinkEnvelope:
         """Each number (1 - weight) of this one's plus weight of ``other``'s."""
@@ -222,6 +244,8 @@ class DescentSettings:
     catch_rate: float              # largest sink of the timed drop from there [m/s]
     catch_window: float            # the drop starts this long before the point at most [s]
     commit_height: float           # below it in the capture radius: the envelope for good [m]
+    capture_lead: float            # share of v_g x (time to the ground) in the capture test
+                                   # of a ship leaving the set distance [1]
     patience: float                # after this long in the descent, the envelope [s]
     time_constant: float           # tau of the sink-rate loop [s]
     position_frequency: float      # w of the along-track loop [rad/s]
@@ -289,7 +313,11 @@ def sink_branch(gear_height: float, along_track_error: float, ground_speed: floa
         return rate, "patience"
     if committed:
         return rate, "committed"
-    if abs(along_track_error) <= env.capture:
+    # the capture radius about the point where the envelope would meet the ground
+    landing_error = along_track_error
+    if along_track_error * ground_speed > 0.0:  # leaving the point
+        landing_error += s.capture_lead * ground_speed * env.time_to_ground(h)
+    if abs(landing_error) <= env.capture:
         return rate, "capture"
     closing = along_track_error * ground_speed < 0.0 and abs(ground_speed) > _CLOSING_SPEED
     if h > s.hover_height:
