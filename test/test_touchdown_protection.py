@@ -116,6 +116,7 @@ def test_the_envelopes_time_to_the_ground_matches_its_integration(env: SinkEnvel
                     method="DOP853", rtol=1e-12, atol=1e-14)
     expected = sol.t_events[0][0] if h > 0.0 else 0.0
     assert env.time_to_ground(h) == pytest.approx(expected, rel=1e-8, abs=1e-9)
+    assert SinkEnvelope(0.0, 0.06, 0.04, 4.0).time_to_ground(h) == (math.inf if h else 0.0)
 
 
 def test_a_ship_leaving_the_point_is_captured_on_its_predicted_touchdown() -> None:
@@ -191,6 +192,7 @@ def test_in_measured_gusts_the_final_descent_flies_the_gusty_envelope() -> None:
     assert ctl.gusts.level > CFG.final_descent_gust_reference
     ctl.final_descent(200.1, x)  # within the gusty capture radius (5 m), its envelope
     assert ctl.descent.last_branch == "capture"
+    assert ctl.descent.last_envelope == ctl.descent.settings.gusty
     assert ctl.descent.last_sink_reference == pytest.approx(min(0.4, 0.12 + 0.08 * gear))
 
 

@@ -173,6 +173,8 @@ class SinkEnvelope:
         cap v_f down to h_f = (v_f - v_0) / k, then ln((v_0 + k h) / v_0) / k."""
         h = max(gear_height, 0.0)
         v0, k, vf = self.touch_rate, self.slope, self.rate
+        if min(v0, vf) <= 0.0:
+            return 0.0 if h == 0.0 else math.inf
         if k <= 0.0 or vf <= v0:
             return h / min(v0, vf)
         h_cap = (vf - v0) / k
