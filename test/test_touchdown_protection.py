@@ -101,6 +101,27 @@ def test_once_low_in_the_capture_radius_the_descent_is_committed() -> None:
     assert fresh.last_branch == "wait" and fresh.last_sink_reference < 0.0
 
 
+def test_committed_the_side_lever_fits_the_lift_alone() -> None:
+    cfg = dataclasses.replace(CFG, final_descent_capture_lead=0.0)
+    kw = dict(theta=0.0, q=0.0, side_swivel=math.radians(70.0), climb_rate=0.0,
+              ground_speed=-3.0, wind_u=-7.0)
+    levers = []
+    for commit in (True, False):
+        law = DTLandingController(SC, cfg).descent
+        p = law.plant
+        if commit:
+            law.commands(0.0, x_e=p.target - 2.0, gear_height=0.2, **kw)
+            assert law.committed
+        # 20 m short and carried back at 3 m/s: a large forward push wanted
+        out = law.commands(0.1, x_e=p.target - 20.0, gear_height=0.1, **kw)
+        levers.append(out["lever"])
+    v_ref = 0.06 + 0.04 * 0.1  # the calm envelope (no gusts measured) at 0.1 m
+    f_up = p.heaviness - p.mass_z * (v_ref + 0.1 * v_ref / 8.0) / 2.0  # integral 0.1 s
+    assert levers[0] == pytest.approx(f_up / (p.pair_thrust * math.sin(math.radians(70.0))))
+    # not committed, the least-squares fit trades that lift for the forward push
+    assert levers[1] > levers[0] + 0.1
+
+
 @pytest.mark.parametrize("h", [0.0, 0.2, 1.5, 3.0, 6.0, 20.0])
 @pytest.mark.parametrize("env", [SinkEnvelope(0.25, 0.06, 0.04, 4.0),
                                  SinkEnvelope(0.4, 0.12, 0.08, 5.0),

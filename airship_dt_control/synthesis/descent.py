@@ -148,6 +148,8 @@ __all__ = ["BRANCHES", "DescentPlant", "DescentSettings", "GustMeter", "SinkEnve
 PITCH_INTEGRAL_TIME = 10.0
 #: weight of the lift against the along-track force in the side pair's allocation
 LIFT_WEIGHT = 3.0
+#: committed, the side lever fits the lift alone on a thrust line whose sine exceeds this
+_LIFT_LINE_SINE = 0.2
 #: ground speeds below this do not count as closing on the set distance [m/s]
 _CLOSING_SPEED = 0.05
 #: the cases of the sink reference (:func:`sink_branch`)
@@ -437,7 +439,15 @@ class TerminalDescent:
                 if err < best:
                     best, mu_cmd = err, cand
         # the lever for the swivel's actual angle
-        lever = self._line_fit(side_swivel + theta, fx_side, fup_side)[0]
+        line = side_swivel + theta  # the actual thrust line, earth axes
+        if self.committed and math.sin(line) > _LIFT_LINE_SINE:
+            # committed to the ground: the lift alone sets the lever (a forward push fitted
+            # with it held a committed ship 5-16 cm up for 12 s while a head gust carried
+            # it 30 m back: light seed 49)
+            lever = min(max(fup_side / (p.pair_thrust * math.sin(line)), p.lever_range[0]),
+                        p.lever_range[1])
+        else:
+            lever = self._line_fit(line, fx_side, fup_side)[0]
         lo_lever, hi_lever = p.lever_range
         self._lever_stop = -1 if lever <= lo_lever else (1 if lever >= hi_lever else 0)
         return {"mu": mu_cmd, "lever": lever, "elevator": 0.0, "rear_lever": rear_lever}
