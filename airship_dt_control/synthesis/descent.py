@@ -37,7 +37,9 @@ is commanded to the direction of that force, or of the opposite one with reverse
 (lever < 0) when the force points down, the thrust line kept at least
 ``final_descent_thrust_elevation`` (60 deg) above the horizontal, forwards or backwards:
 lift first. Its lever is the least-squares fit of the force along the swivel's *actual*
-thrust line phi = mu + theta, the lift weighted 3 to 1 (LIFT_WEIGHT). The swivel moves
+thrust line phi = mu + theta, the lift weighted 3 to 1 (LIFT_WEIGHT; once the descent is
+committed, below, the lift alone on any line more than 11.5 deg above the horizontal).
+The swivel moves
 at 5 deg/s; a lever computed for the commanded angle would, while the swivel slews, push
 the ship down with the reversed thrust meant for braking; and a swivel sent to the
 reversed direction nearest its range would brake with no lift at all (in calm air, with
@@ -133,7 +135,10 @@ hover height and ended 113-150 m off; 50/44/20, seed 38 now committed at the rad
 and 6.4 m off); and a ship leaving the point is tested on the along-track error predicted
 at touchdown, x_E - x_target + ``final_descent_capture_lead`` v_g (the envelope's time to
 the ground), so that it does not begin a descent that ends outside the radius (50/44/23;
-the same lead on closing ships lost within 5 m: 50/37/24).
+the same lead on closing ships lost within 5 m: 50/37/24). Committed, the side lever fits
+the lift alone: the least-squares fit had traded the lift for a forward push and held
+light seed 49 5-16 cm up for 12 s while a head gust carried it 30 m back (50/46/23, every
+committed touchdown within 5 m; seeds 50-99 50/43/17, unchanged in the counts).
 """
 
 from __future__ import annotations
