@@ -141,6 +141,12 @@ final_descent_braking: {value: 0.03, unit: m/s^2,
 # Light seeds 0-99, sink <= 0.5 m/s: 98 of 100 with the stopping lag alone, 100 with this;
 # moderate 0-49: 24 -> 41 of 50 (scratch ana.py; the campaign: 99 -> 100, 22 -> 39)
 final_descent_thrust_elevation: {value: 60, unit: deg}
+# ... drifting away from the set distance more than far_distance off (and not committed):
+# this elevation instead, cot 40 / cot 60 = 2.1 times the along-track force for the same
+# lift. Light seeds 0-49 / 50-99 (scratch ana.py, within 5 m): 46 -> 47 and 43 -> 46, the
+# largest sink 0.37-0.38 m/s; also while closing: 47 and 45, sinks up to 0.47 m/s
+final_descent_far_thrust_elevation: {value: 40, unit: deg}
+final_descent_far_distance: {value: 15, unit: m}
 # the sink-rate envelope near the ground: the side pair corrects a sink beyond
 # flare_sink_rate + flare_rate x gear height at once (the plan knows no ground)
 flare_time_constant: {value: 3, unit: s,

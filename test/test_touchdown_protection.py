@@ -44,7 +44,8 @@ def _settings(**changes: object) -> DescentSettings:
         catch_rate=0.3, catch_window=10.0, commit_height=0.3, capture_lead=1.0,
         patience=40.0, time_constant=2.0, position_frequency=0.125, capture_frequency=0.25,
         speed_cap=1.0, braking=0.03, pitch_gains=(0.0, 0.0),
-        thrust_elevation=math.radians(60.0))
+        thrust_elevation=math.radians(60.0), far_thrust_elevation=math.radians(40.0),
+        far_distance=15.0)
     base.update(changes)
     return DescentSettings(**base)  # type: ignore[arg-type]
 
@@ -265,11 +266,22 @@ def test_lift_comes_first_when_a_head_gust_pushes_the_ship_back() -> None:
                     mu_side=math.pi / 2)
     for elevation in (math.radians(60.0), math.radians(45.0)):
         ctl = DTLandingController(SC, dataclasses.replace(
-            CFG, final_descent_thrust_elevation=elevation))
+            CFG, final_descent_thrust_elevation=elevation,
+            final_descent_far_thrust_elevation=elevation))
         out = ctl.final_descent(200.0, pushed)
         assert out["mu_side_cmd"] == pytest.approx(elevation)  # level: mu = phi
         assert out["lever_side_cmd"] > 0.0
-    ctl = DTLandingController(SC, dataclasses.replace(CFG, final_descent_thrust_elevation=0.0))
+    # 50 m off and drifting further away: the far elevation (40 deg by default)
+    out = DTLandingController(SC, CFG).final_descent(200.0, pushed)
+    assert out["mu_side_cmd"] == pytest.approx(CFG.final_descent_far_thrust_elevation)
+    assert CFG.final_descent_far_thrust_elevation == pytest.approx(math.radians(40.0))
+    # ... but not while closing on the point (pushed forward, towards it)
+    closing = _state(x_e=SC.landing.target_distance - 50.0, z_e=-(gear_z + 4.0), u=0.5,
+                     mu_side=math.pi / 2)
+    out = DTLandingController(SC, CFG).final_descent(200.0, closing)
+    assert out["mu_side_cmd"] >= math.radians(60.0) - 1e-12
+    ctl = DTLandingController(SC, dataclasses.replace(
+        CFG, final_descent_thrust_elevation=0.0, final_descent_far_thrust_elevation=0.0))
     assert ctl.final_descent(200.0, pushed)["mu_side_cmd"] < math.radians(20.0)
     # wanting to sink faster (climbing at 1 m/s) and to go forward: reversed thrust along
     # a line tilted back, so that it pushes down and forward, not down and back

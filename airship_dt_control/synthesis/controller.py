@@ -232,6 +232,11 @@ class SynthesisConfig:
     #: opposite, whichever fits better) [rad]
     final_descent_thrust_elevation: float = quantity("rad", ge=0.0, le=math.pi / 2.0,
                                                      default=math.radians(60.0))
+    #: ... drifting away from the set distance more than final_descent_far_distance off,
+    #: this instead (more along-track force for the same lift) [rad, m]
+    final_descent_far_thrust_elevation: float = quantity("rad", ge=0.0, le=math.pi / 2.0,
+                                                         default=math.radians(40.0))
+    final_descent_far_distance: float = quantity("m", ge=0.0, le=10000.0, default=15.0)
     #: the sink-rate envelope near the ground (:meth:`DTLandingController.sink_guard`):
     #: time constant [s] of the side pair's correction of a sink beyond
     #: flare_sink_rate [m/s] + flare_rate [1/s] * gear height (0: off)
@@ -464,7 +469,9 @@ class DTLandingController:
             speed_cap=cfg.final_descent_speed_cap, braking=cfg.final_descent_braking,
             pitch_gains=pitch_stabiliser_gains(veh, final, cfg.final_descent_pitch_frequency,
                                                cfg.final_descent_pitch_damping),
-            thrust_elevation=cfg.final_descent_thrust_elevation)
+            thrust_elevation=cfg.final_descent_thrust_elevation,
+            far_thrust_elevation=cfg.final_descent_far_thrust_elevation,
+            far_distance=cfg.final_descent_far_distance)
         return TerminalDescent(plant, settings)
 
     def notify_ballast_drop(self, params_after: FloatArray | None = None) -> None:

@@ -38,7 +38,13 @@ is commanded to the direction of that force, or of the opposite one with reverse
 ``final_descent_thrust_elevation`` (60 deg) above the horizontal, forwards or backwards:
 lift first. Its lever is the least-squares fit of the force along the swivel's *actual*
 thrust line phi = mu + theta, the lift weighted 3 to 1 (LIFT_WEIGHT; once the descent is
-committed, below, the lift alone on any line more than 11.5 deg above the horizontal).
+committed, below, the lift alone on any line more than 11.5 deg above the horizontal;
+drifting away from the set distance more than ``final_descent_far_distance`` off, the
+line kept ``final_descent_far_thrust_elevation`` above the horizontal instead, 40 deg:
+cot 40 / cot 60 = 2.1 times the along-track force for the same lift. Session 9, scratch
+``ana.py``: light seeds 0-49 50/46/23 -> 50/47/25, 50-99 50/43/17 -> 50/46/18, the
+largest sink 0.37-0.38 m/s; the same rule also while closing on the point: 50/47/23 and
+50/45/17, but sinks up to 0.47 m/s).
 The swivel moves
 at 5 deg/s; a lever computed for the commanded angle would, while the swivel slews, push
 the ship down with the reversed thrust meant for braking; and a swivel sent to the
@@ -263,6 +269,8 @@ class DescentSettings:
     braking: float                 # deceleration its speed command assumes [m/s^2]
     pitch_gains: tuple[float, float]  # (k_theta [1/rad], k_q [s/rad]) of the rear lever
     thrust_elevation: float        # least elevation of the side pair's thrust line [rad]
+    far_thrust_elevation: float    # ... while moving away beyond far_distance [rad]
+    far_distance: float            # along-track distance of that rule [m]
 
 
 @dataclass(frozen=True)
@@ -426,11 +434,16 @@ class TerminalDescent:
         fx_side, fup_side = f_x - rear_push, f_up - rear_lift
         lo, hi = p.swivel_range
         psi = math.atan2(fup_side, fx_side)  # the wanted force's direction, earth axes
-        if s.thrust_elevation > 0.0:
+        elevation = s.thrust_elevation
+        if (abs(err_x) > s.far_distance and err_x * ground_speed > 0.0
+                and not self.committed):
+            # far off and drifting further: more along-track force for the same lift
+            elevation = s.far_thrust_elevation
+        if elevation > 0.0:
             # lift first: the thrust line along the wanted force, or against it (reversed
-            # thrust) when that points down, at least thrust_elevation above the horizontal
+            # thrust) when that points down, at least `elevation` above the horizontal
             phi = psi if fup_side >= 0.0 else psi + math.pi
-            phi = min(max(phi, s.thrust_elevation), math.pi - s.thrust_elevation)
+            phi = min(max(phi, elevation), math.pi - elevation)
             mu_cmd = min(max(phi - theta, lo), hi)
         else:
             # the wanted direction or its opposite (reversed thrust), whichever, within
