@@ -4,6 +4,9 @@
 and ExternalShutdownException; finally destroy the node and ``rclpy.try_shutdown()``. SIGINT and
 SIGTERM raise KeyboardInterrupt in the main thread (rclpy's own signal handler is off) so that a
 node can finish its work (drain queues, close files) while its context is still valid; exit 0.
+The interrupt is held back while :meth:`HotLane.take` moves messages from the middleware to their
+callbacks, and raised when the batch is done: a message already taken from DDS but not yet handed
+to its callback would otherwise be lost (the recorder lost one in 4000 so under load in CI).
 Bad parameters give one error line and exit code 2.
 
 ``HotLane``: the subscriptions on a node's critical path (the simulator's command, the
@@ -21,7 +24,8 @@ import importlib
 import signal
 import sys
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from typing import Any, Protocol
 
 import rclpy
@@ -135,18 +139,22 @@ class HotLane:
         return sub
 
     def take(self) -> int:
-        """Run the callback of every message waiting now; the number taken."""
+        """Run the callback of every message waiting now; the number taken.
+
+        A SIGINT/SIGTERM arriving meanwhile (under :func:`run_node`) is raised only after the
+        last callback, so that no message is taken from the middleware and then dropped."""
         n = 0
-        for sub, handle, raw, callback, with_info in self._subs:
-            while True:
-                got = handle.take_message(sub.msg_type, raw)
-                if got is None:
-                    break
-                n += 1
-                if with_info:
-                    callback(got[0], got[1])
-                else:
-                    callback(got[0])
+        with interrupts_held():
+            for sub, handle, raw, callback, with_info in self._subs:
+                while True:
+                    got = handle.take_message(sub.msg_type, raw)
+                    if got is None:
+                        break
+                    n += 1
+                    if with_info:
+                        callback(got[0], got[1])
+                    else:
+                        callback(got[0])
         self.taken += n
         return n
 
@@ -275,8 +283,33 @@ def get_string_array(node: Node, name: str) -> list[str]:
     return [str(v) for v in (value or []) if v]
 
 
+class _InterruptGate:
+    """Whether a stop signal may interrupt now: ``held`` counts the open
+    :func:`interrupts_held` sections; ``pending`` records a signal that arrived inside one."""
+
+    held = 0
+    pending = False
+
+
 def _raise_interrupt(signum: int, frame: Any) -> None:
+    """SIGINT/SIGTERM handler of :func:`run_node`: KeyboardInterrupt, or deferred when held."""
+    if _InterruptGate.held:
+        _InterruptGate.pending = True
+        return
     raise KeyboardInterrupt
+
+
+@contextmanager
+def interrupts_held() -> Iterator[None]:
+    """Defer :func:`run_node`'s stop signal to the end of the block (nests; main thread)."""
+    _InterruptGate.held += 1
+    try:
+        yield
+    finally:
+        _InterruptGate.held -= 1
+    if not _InterruptGate.held and _InterruptGate.pending:  # not over an exception in flight
+        _InterruptGate.pending = False
+        raise KeyboardInterrupt
 
 
 def run_node(
@@ -292,6 +325,7 @@ def run_node(
     """
     rclpy.init(args=list(args) if args is not None else None,
                signal_handler_options=SignalHandlerOptions.NO)
+    _InterruptGate.held, _InterruptGate.pending = 0, False
     signal.signal(signal.SIGINT, _raise_interrupt)
     signal.signal(signal.SIGTERM, _raise_interrupt)
     node: Node | None = None
