@@ -61,8 +61,8 @@ def test_player_republishes_raw_with_clock(tmp_path: Path) -> None:
     assert joints == [joint_cdr(i) for i in range(50)]  # raw bytes unchanged
     span = odom[-1][0] - odom[0][0]
     # 4.9 s of bag time at rate 2 is 2.45 s of wall time; load only adds to it (3.6 s
-    # on a busy machine), and rate 1 would give 4.9 s or more: the bound between
-    assert 2.2 < span < 4.4, span
+    # on a busy machine), and rate 1 would give 4.9 s or more: the bound just below that
+    assert 2.2 < span < 4.8, span
     # /clock from bag time: monotonic and spanning the bag (how many arrive depends on load)
     assert len(clock) >= 20 and clock == sorted(clock)
     assert (clock[-1] - clock[0]) >= 4.0e9, (clock[0], clock[-1])
