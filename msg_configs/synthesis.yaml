@@ -101,6 +101,17 @@ final_descent_capture_lead: {value: 1, unit: "1",
                                     radius. Light seeds 0-49 (scratch ana.py, sink / 5 m /
                                     all limits): 0 50/44/20, 0.5 and 1 50/44/23; the lead on
                                     closing ships too: 0.5 50/41/25, 1 50/37/24"}
+final_descent_pass_margin: {value: 2, unit: m,
+                            note: "a ship moving through the capture radius sinks at least
+                                   pass weight x the rate that meets the ground this far
+                                   inside the radius' far edge, when that rate is at most the
+                                   envelope or the catch rate (light seeds 0-49 / 50-99,
+                                   scratch anab.py, within 5 m: off 46/46, 1 m 47/46 with a
+                                   sink of 0.47 m/s, 2 m 47/47, 3 m 45/47)"}
+final_descent_pass_weight: {value: 0, unit: "1",
+                            note: "in still air none: the position loop holds the ship over
+                                   the point (with 1 the short calm landing touched down at
+                                   0.16 m/s instead of 0.075)"}
 final_descent_commit_height: {value: 0.3, unit: m,
                               note: "the gear once below it within the capture radius, the
                                      envelope to the ground wherever the ship drifts (light
@@ -115,6 +126,7 @@ final_descent_gusty_rate: {value: 0.4, unit: m/s}
 final_descent_gusty_touch_rate: {value: 0.12, unit: m/s}
 final_descent_gusty_slope: {value: 0.08, unit: 1/s}
 final_descent_gusty_capture: {value: 5, unit: m}
+final_descent_gusty_pass_weight: {value: 1, unit: "1"}
 final_descent_gust_reference: {value: 0.5, unit: m/s,
                                note: "light turbulence reads 0.5-1 m/s (the hull-mean
                                       gusts), still air 0; 0: the calm values always"}
@@ -124,6 +136,14 @@ final_descent_patience: {value: 200, unit: s,
                                 light landings hovered on to the time limit). Light seeds
                                 0-49 with the wait and envelope above: 120 s 31 within 5 m,
                                 200 s 38"}
+final_descent_patience_catch_window: {value: 40, unit: s,
+                                      note: "after the patience, a ship closing on the set
+                                             distance within this long is timed to meet the
+                                             ground there (as the catch, from any height);
+                                             light seeds 0-49 / 50-99 (scratch anab.py,
+                                             within 5 m) with the pass timing: 10 s 47/47,
+                                             40 s 49/48 (seeds 2, 46, 95 had ended on the
+                                             envelope 5.6, 24.5 and 16.5 m off)"}
 final_descent_position_frequency: {value: 0.125, unit: rad/s,
                                    note: "along-track loop, damping 1; 0.25 limit-cycles
                                           with the rate-limited swivel in calm air"}

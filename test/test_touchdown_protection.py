@@ -42,7 +42,9 @@ def _settings(**changes: object) -> DescentSettings:
         calm=SinkEnvelope(0.25, 0.06, 0.04, 4.0), gusty=SinkEnvelope(0.4, 0.12, 0.08, 5.0),
         gust_reference=0.5, hover_height=1.5, hover_time_constant=5.0, climb_rate=0.3,
         catch_rate=0.3, catch_window=10.0, commit_height=0.3, capture_lead=1.0,
-        patience=40.0, time_constant=2.0, position_frequency=0.125, capture_frequency=0.25,
+        pass_margin=2.0,
+        patience=40.0, patience_catch_window=40.0, time_constant=2.0,
+        position_frequency=0.125, capture_frequency=0.25,
         speed_cap=1.0, braking=0.03, pitch_gains=(0.0, 0.0),
         thrust_elevation=math.radians(60.0), far_thrust_elevation=math.radians(40.0),
         far_distance=15.0)
@@ -155,6 +157,74 @@ def test_a_ship_leaving_the_point_is_captured_on_its_predicted_touchdown() -> No
     # closing on the point, no lead: 4 m short at 1 m/s is captured, 8 m short is not
     assert sink_branch(1.5, -4.0, 1.0, 0.0, s, env)[1] == "capture"
     assert sink_branch(1.5, -8.0, 1.0, 0.0, s, env)[1] == "catch"
+
+
+def test_a_ship_moving_through_the_capture_radius_is_timed_down_before_its_far_edge() -> None:
+    gusty = SinkEnvelope(0.4, 0.12, 0.08, 5.0, 1.0)
+    s = _settings(pass_margin=2.0)
+    # 3 m short, closing at 2.5 m/s, 0.6 m up: 0.6 x 2.5 / (5 + 3 - 2) = 0.25 m/s, more
+    # than the envelope's 0.168 m/s
+    assert gusty.at(0.6) == pytest.approx(0.168)
+    v, branch = sink_branch(0.6, -3.0, 2.5, 0.0, s, gusty)
+    assert branch == "pass" and v == pytest.approx(0.25)
+    # half the weight: half the timed rate, below the envelope, which then governs
+    half = SinkEnvelope(0.4, 0.12, 0.08, 5.0).blend(gusty, 0.5)
+    assert half.pass_weight == pytest.approx(0.5)
+    assert sink_branch(0.6, -3.0, 2.5, 0.0, s, half) == (pytest.approx(half.at(0.6)), "capture")
+    # no weight (calm air): the envelope, as before the rule
+    calm = SinkEnvelope(0.4, 0.12, 0.08, 5.0)
+    assert sink_branch(0.6, -3.0, 2.5, 0.0, s, calm) == (pytest.approx(0.168), "capture")
+    # a rate beyond the catch rate is not asked for: 0.9 m up, 0.375 m/s > 0.3
+    assert sink_branch(0.9, -3.0, 2.5, 0.0, s, gusty)[1] == "capture"
+    # nearly still over the point: no timing
+    assert sink_branch(0.6, 0.5, 0.01, 0.0, s, gusty)[1] == "capture"
+    # leaving, with no room left before the margin: the lead test as before (wait)
+    assert sink_branch(1.5, 3.0, 0.5, 0.0, s, gusty) == (0.0, "wait")
+
+
+@pytest.mark.parametrize("pass_weight, inside", [(1.0, True), (0.0, False)])
+def test_the_pass_timing_lands_a_ship_carried_through_at_2_m_s_inside_the_radius(
+        pass_weight: float, inside: bool) -> None:
+    """The kinematics of the reference alone (the sink followed exactly, the ground speed
+    constant): from 4 m short and 0.8 m up at 2 m/s the envelope would meet the ground
+    6.7 m past the point, so past it the lead test sends the ship back up to wait; the
+    timed pass sets it down 3 m past the point, the margin inside the 5 m edge."""
+    env = SinkEnvelope(0.4, 0.12, 0.08, 5.0, pass_weight)
+    s = _settings(pass_margin=2.0)
+    e, h, vg, dt = -4.0, 0.8, 2.0, 1e-3
+    while h > 0.0 and e < 10.0:
+        h -= sink_reference(h, e, vg, 0.0, s, env) * dt
+        e += vg * dt
+    assert (h <= 0.0 and abs(e) <= 5.0) == inside, (e, h)
+    if inside:
+        assert e == pytest.approx(3.0, abs=0.05)  # 5 m - the 2 m margin
+
+
+def test_after_the_patience_a_closing_ship_is_timed_to_meet_the_ground_at_the_point() -> None:
+    env = SinkEnvelope(0.4, 0.12, 0.08, 5.0, 1.0)
+    s = _settings(patience=40.0, patience_catch_window=40.0)
+    late = 41.0  # [s] in the descent
+    # 20 m short at 1 m/s, 1.5 m up: 1.5 / 20 s
+    assert sink_branch(1.5, -20.0, 1.0, late, s, env) == (pytest.approx(0.075), "patience")
+    # 60 m short: 60 s to go, beyond the window: the envelope
+    assert sink_branch(1.5, -60.0, 1.0, late, s, env) == (pytest.approx(env.at(1.5)),
+                                                         "patience")
+    # moving away, or nearly still: the envelope
+    assert sink_branch(1.5, -20.0, -1.0, late, s, env)[0] == pytest.approx(env.at(1.5))
+    assert sink_branch(1.5, -20.0, 0.01, late, s, env)[0] == pytest.approx(env.at(1.5))
+    # a rate beyond the envelope and the catch rate is not asked for: the envelope
+    assert sink_branch(6.0, -10.0, 1.0, late, s, env)[0] == pytest.approx(env.at(6.0))
+    # before the patience the same ship waits at the hover height
+    assert sink_branch(1.5, -20.0, 1.0, 39.0, s, env)[1] == "wait"
+    # kinematics (the sink followed exactly, the ground speed constant): from 30 m short
+    # the timed descent meets the ground at the point; the envelope 21 m short of it
+    for window, landing in ((40.0, 0.0), (0.0, -30.0 + env.time_to_ground(1.5))):
+        e, h, dt = -30.0, 1.5, 1e-3
+        while h > 0.0:
+            h -= sink_reference(h, e, 1.0, late, _settings(patience_catch_window=window),
+                                env) * dt
+            e += dt
+        assert e == pytest.approx(landing, abs=0.05), (window, e)
 
 
 def test_the_gust_meter_reads_the_rms_of_the_wind_about_its_running_mean() -> None:

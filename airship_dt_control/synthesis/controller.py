@@ -204,6 +204,12 @@ class SynthesisConfig:
     #: (the envelope's time to the ground), the along-track error predicted at touchdown
     #: (0: the error now) [1]
     final_descent_capture_lead: float = quantity("1", ge=0.0, le=2.0, default=1.0)
+    #: moving through the capture radius, the sink that meets the ground this far inside
+    #: its far edge, when at most the envelope or final_descent_catch_rate, times the
+    #: pass weight (calm, gusty; blended like the envelope) [m, 1, 1]
+    final_descent_pass_margin: float = quantity("m", ge=0.0, le=1000.0, default=2.0)
+    final_descent_pass_weight: float = quantity("1", ge=0.0, le=1.0, default=0.0)
+    final_descent_gusty_pass_weight: float = quantity("1", ge=0.0, le=1.0, default=1.0)
     #: within this of the set distance it descends on the envelope [m]
     final_descent_capture: float = quantity("m", ge=0.0, le=1000.0, default=4.0)
     #: the envelope and capture radius in gusts: the calm ones above blended towards these
@@ -218,6 +224,10 @@ class SynthesisConfig:
     final_descent_gust_window: float = quantity("s", gt=0.0, le=3600.0, default=30.0)
     #: after this long in the final descent it descends on the envelope wherever it is [s]
     final_descent_patience: float = quantity("s", ge=0.0, le=3600.0, default=200.0)
+    #: after it, a ship closing on the set distance within this is timed to meet the
+    #: ground there (the catch, from any height) [s]
+    final_descent_patience_catch_window: float = quantity("s", ge=0.0, le=600.0,
+                                                          default=40.0)
     #: closed-loop frequency of its along-track position loop (damping 1) [rad/s]
     final_descent_position_frequency: float = quantity("rad/s", gt=0.0, le=5.0,
                                                        default=0.125)
@@ -450,10 +460,12 @@ class DTLandingController:
             lever_range=self._limits["lever"])
         settings = DescentSettings(
             calm=SinkEnvelope(cfg.final_descent_rate, cfg.final_descent_touch_rate,
-                              cfg.final_descent_slope, cfg.final_descent_capture),
+                              cfg.final_descent_slope, cfg.final_descent_capture,
+                              cfg.final_descent_pass_weight),
             gusty=SinkEnvelope(cfg.final_descent_gusty_rate,
                                cfg.final_descent_gusty_touch_rate,
-                               cfg.final_descent_gusty_slope, cfg.final_descent_gusty_capture),
+                               cfg.final_descent_gusty_slope, cfg.final_descent_gusty_capture,
+                               cfg.final_descent_gusty_pass_weight),
             gust_reference=cfg.final_descent_gust_reference,
             hover_height=cfg.final_descent_hover_height,
             hover_time_constant=cfg.final_descent_hover_time_constant,
@@ -462,7 +474,9 @@ class DTLandingController:
             catch_window=cfg.final_descent_catch_window,
             commit_height=cfg.final_descent_commit_height,
             capture_lead=cfg.final_descent_capture_lead,
+            pass_margin=cfg.final_descent_pass_margin,
             patience=cfg.final_descent_patience,
+            patience_catch_window=cfg.final_descent_patience_catch_window,
             time_constant=cfg.final_descent_time_constant,
             position_frequency=cfg.final_descent_position_frequency,
             capture_frequency=cfg.final_descent_capture_frequency,

@@ -164,18 +164,21 @@ _LIFT_LINE_SINE = 0.2
 #: ground speeds below this do not count as closing on the set distance [m/s]
 _CLOSING_SPEED = 0.05
 #: the cases of the sink reference (:func:`sink_branch`)
-BRANCHES = ("patience", "committed", "capture", "closing", "catch", "descend", "wait")
+BRANCHES = ("patience", "committed", "pass", "capture", "closing", "catch", "descend", "wait")
 
 
 @dataclass(frozen=True)
 class SinkEnvelope:
     """The sink envelope v_env(h) = min(rate, touch_rate + slope h) [m/s, down], flown
-    within ``capture`` [m] of the set distance (h the lowest gear's height [m])."""
+    within ``capture`` [m] of the set distance (h the lowest gear's height [m]); a ship
+    moving through that radius sinks at least ``pass_weight`` times the rate that meets
+    the ground a margin inside its far edge (:func:`sink_branch`, the "pass" case)."""
 
     rate: float          # v_f, the envelope's cap [m/s]
     touch_rate: float    # v_0, the envelope at the ground [m/s]
     slope: float         # k, its growth with gear height [1/s]
     capture: float       # along-track radius of the envelope descent [m]
+    pass_weight: float = 0.0  # share of the pass timing (0: none, calm air) [1]
 
     def at(self, gear_height: float) -> float:
         """v_env at the lowest gear's height [m] (0 below the ground) [m/s]."""
@@ -203,7 +206,8 @@ class SinkEnvelope:
             return a + w * (b - a)
 
         return SinkEnvelope(mix(self.rate, other.rate), mix(self.touch_rate, other.touch_rate),
-                            mix(self.slope, other.slope), mix(self.capture, other.capture))
+                            mix(self.slope, other.slope), mix(self.capture, other.capture),
+                            mix(self.pass_weight, other.pass_weight))
 
 
 class GustMeter:
@@ -261,7 +265,10 @@ class DescentSettings:
     commit_height: float           # below it in the capture radius: the envelope for good [m]
     capture_lead: float            # share of v_g x (time to the ground) in the capture test
                                    # of a ship leaving the set distance [1]
+    pass_margin: float             # moving through the capture radius, the ground met this
+                                   # far inside its far edge (the envelope's pass_weight) [m]
     patience: float                # after this long in the descent, the envelope [s]
+    patience_catch_window: float   # ... or, closing, timed to the point from this long [s]
     time_constant: float           # tau of the sink-rate loop [s]
     position_frequency: float      # w of the along-track loop [rad/s]
     capture_frequency: float       # ... within the capture radius (at least w) [rad/s]
@@ -326,17 +333,29 @@ def sink_branch(gear_height: float, along_track_error: float, ground_speed: floa
     env = s.calm if envelope is None else envelope
     h = max(gear_height, 0.0)
     rate = env.at(h)
+    moving = abs(ground_speed) > _CLOSING_SPEED
+    closing = along_track_error * ground_speed < 0.0 and moving
+    passing = _pass_rate(h, along_track_error, ground_speed, s, env, rate)
     if elapsed >= s.patience:
-        return rate, "patience"
+        # the envelope wherever the ship is; but a ship closing on the point within the
+        # patience catch window is timed to meet the ground there, and one moving through
+        # the capture radius before its far edge
+        if closing:
+            arrival = abs(along_track_error) / abs(ground_speed)  # [s] to the set distance
+            if (arrival <= s.patience_catch_window
+                    and h / arrival <= max(rate, s.catch_rate)):
+                return h / arrival, "patience"
+        return (rate if passing is None else max(rate, passing)), "patience"
     if committed:
         return rate, "committed"
+    if passing is not None:
+        return (passing, "pass") if passing > rate else (rate, "capture")
     # the capture radius about the point where the envelope would meet the ground
     landing_error = along_track_error
     if along_track_error * ground_speed > 0.0:  # leaving the point
         landing_error += s.capture_lead * ground_speed * env.time_to_ground(h)
     if abs(landing_error) <= env.capture:
         return rate, "capture"
-    closing = along_track_error * ground_speed < 0.0 and abs(ground_speed) > _CLOSING_SPEED
     if h > s.hover_height:
         return rate, "closing" if closing else "descend"
     if closing:
@@ -345,6 +364,24 @@ def sink_branch(gear_height: float, along_track_error: float, ground_speed: floa
             return min(h / arrival, max(rate, s.catch_rate)), "catch"
     # moving away, nearly still or still far off: hold the hover height
     return max((h - s.hover_height) / s.hover_time_constant, -s.climb_rate), "wait"
+
+
+def _pass_rate(h: float, along_track_error: float, ground_speed: float, s: DescentSettings,
+               env: SinkEnvelope, rate: float) -> float | None:
+    """The pass timing [m/s, down] of a ship moving through the capture radius: pass_weight
+    times the sink that meets the ground ``s.pass_margin`` inside the radius' far edge, when
+    that is at most the envelope's ``rate`` or the catch rate; None when it does not apply
+    (a ship carried through at 1-3 m/s touched down just beyond the edge on the envelope:
+    light seeds 37 and 51, 5.02 and 5.13 m)."""
+    if (env.pass_weight <= 0.0 or abs(ground_speed) <= _CLOSING_SPEED
+            or abs(along_track_error) > env.capture):
+        return None
+    ahead = along_track_error if ground_speed > 0.0 else -along_track_error
+    room = env.capture - ahead - s.pass_margin  # [m] along the motion
+    if room <= 0.0:
+        return None
+    timed = env.pass_weight * h * abs(ground_speed) / room
+    return timed if timed <= max(rate, s.catch_rate) else None
 
 
 class TerminalDescent:
