@@ -114,7 +114,10 @@ when a gust has set it lower; from that height, once the ship will reach the poi
 ``final_descent_catch_window``, the sink is h |v_g| / |x_E - x_target| (at most
 ``final_descent_catch_rate``, or v_env if larger), so the gear meets the ground as the
 ship reaches the point. After ``final_descent_patience`` seconds in the descent: the
-envelope, wherever the ship is.
+envelope, wherever the ship is, unless it closes on the point within
+``final_descent_patience_catch_window``: then the catch's timing, from any height. In gusts
+a ship moving through the capture radius descends fast enough to meet the ground
+``final_descent_pass_margin`` inside the radius' far edge (the pass timing).
 
 Session 9 (scratch ``ana.py`` on light seeds 0-49; sink at most 0.5 m/s / within 5 m /
 within all limits, 50/23/12 before): the wait used to hold whatever height the ship had,
@@ -145,6 +148,22 @@ the same lead on closing ships lost within 5 m: 50/37/24). Committed, the side l
 the lift alone: the least-squares fit had traded the lift for a forward push and held
 light seed 49 5-16 cm up for 12 s while a head gust carried it 30 m back (50/46/23, every
 committed touchdown within 5 m; seeds 50-99 50/43/17, unchanged in the counts).
+
+Session 10 (scratch ``anab.py``, light seeds 0-49 / 50-99, within 5 m, the error to 0.01 m;
+46/46 before; every sink at most 0.5 m/s throughout): of the 8 landings still outside 5 m,
+two were ships carried through the capture radius at 1.1-2.6 m/s that touched down on the
+envelope 5.02 and 5.13 m past the point, and three ended on the patience 5.6-24.5 m off,
+two of them closing on the point at 0.7-0.8 m/s when the envelope set them down. In gusts
+(``pass_weight``, blended like the envelope; none in calm air, where the position loop holds
+the ship over the point: with it the short calm landing touched down at 0.16 m/s instead of
+0.075) a ship moving through the radius now sinks at least at the rate that meets the ground
+``pass_margin`` inside the radius' far edge, if that rate is at most the envelope's or the
+catch rate (margin 1 m 47/46, the largest sink 0.47 m/s; 2 m 47/47, 0.44 m/s; 3 m 45/47).
+After the patience a ship closing on the point within ``patience_catch_window`` is timed to
+meet the ground there, as the catch, from any height (window 10 s: 47/47; 40 s: 49/48; the
+latest touchdown 371 s, within the scenario's 400 s). Left: one ship that drifted 199 m off,
+one committed 10.8 m off, and a timed drop that met the ground 6.6 m short (light seeds 74,
+3 and 73).
 """
 
 from __future__ import annotations
@@ -323,9 +342,13 @@ def sink_branch(gear_height: float, along_track_error: float, ground_speed: floa
                 elapsed: float, s: DescentSettings, envelope: SinkEnvelope | None = None,
                 committed: bool = False) -> tuple[float, str]:
     """:func:`sink_reference` [m/s] and the case that gave it, one of :data:`BRANCHES`:
-    ``patience`` (the envelope, the wait over), ``committed`` (the envelope, the gear
-    once below ``commit_height`` in the capture radius), ``capture`` (the envelope within the
-    capture radius), ``closing`` (the envelope down to the hover height, closing on the
+    ``patience`` (the envelope, the wait over; closing on the point within
+    ``patience_catch_window``, timed to meet the ground there; moving through the capture
+    radius, at least the pass timing), ``committed`` (the envelope, the gear once below
+    ``commit_height`` in the capture radius), ``pass`` (moving through the capture radius in
+    gusts, the sink that meets the ground ``pass_margin`` inside its far edge, times the
+    envelope's ``pass_weight``, where that exceeds the envelope), ``capture`` (the envelope
+    within the capture radius), ``closing`` (the envelope down to the hover height, closing on the
     point), ``catch`` (the timed drop from there, at most ``catch_window`` before the
     point), ``descend`` (the envelope down to the hover height, off the point) and
     ``wait`` (holding the hover height: climbing back to it, at most ``climb_rate``,
