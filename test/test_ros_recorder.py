@@ -58,6 +58,17 @@ def test_recorder_records_every_message_and_exits_cleanly(tmp_path: Path) -> Non
 
     bag = tmp_path / "rec"
     reader = BagReader(bag)
+    from rclpy.serialization import deserialize_message
+
+    seen = {
+        "/airship/odom": [int(deserialize_message(m.data, Odometry).pose.pose.position.x)
+                          for m in reader.messages(["/airship/odom"])],
+        "/test/text": [int(deserialize_message(m.data, String).data)
+                       for m in reader.messages(["/test/text"])],
+    }
+    missing = {t: sorted(set(range(N)) - set(v))[:20] for t, v in seen.items()}
+    assert all(sorted(v) == list(range(N)) for v in seen.values()), \
+        f"missing {missing}; recorder {dict(reader.metadata['custom_data'])}\n{out}"
     assert reader.topics["/airship/odom"].message_count == N
     assert reader.topics["/test/text"].message_count == N
     assert reader.topics["/airship/odom"].type_hash.startswith("RIHS01_")
