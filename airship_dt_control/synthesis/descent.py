@@ -375,7 +375,7 @@ def sink_branch(gear_height: float, along_track_error: float, ground_speed: floa
         return (passing, "pass") if passing > rate else (rate, "capture")
     # the capture radius about the point where the envelope would meet the ground
     landing_error = along_track_error
-    if along_track_error * ground_speed > 0.0:  # leaving the point
+    if _leaving(along_track_error, ground_speed):
         landing_error += s.capture_lead * ground_speed * env.time_to_ground(h)
     if abs(landing_error) <= env.capture:
         return rate, "capture"
@@ -387,6 +387,12 @@ def sink_branch(gear_height: float, along_track_error: float, ground_speed: floa
             return min(h / arrival, max(rate, s.catch_rate)), "catch"
     # moving away, nearly still or still far off: hold the hover height
     return max((h - s.hover_height) / s.hover_time_constant, -s.climb_rate), "wait"
+
+
+def _leaving(along_track_error: float, ground_speed: float) -> bool:
+    """Whether the ship moves away from the set distance (x_E - x_target [m] and the
+    ground speed [m/s] of one sign)."""
+    return along_track_error * ground_speed > 0.0
 
 
 def _pass_rate(h: float, along_track_error: float, ground_speed: float, s: DescentSettings,
@@ -427,6 +433,11 @@ class TerminalDescent:
         #: climbed back to the hover height and touched down 150 m off: light seed 42)
         self.committed = False
 
+    def _clamp_lever(self, lever: float) -> float:
+        """The side lever within its range [1]."""
+        lo, hi = self.plant.lever_range
+        return min(max(lever, lo), hi)
+
     def _line_fit(self, phi: float, f_x: float, f_up: float) -> tuple[float, float]:
         """The side lever whose thrust along the line phi (earth axes, from the forward
         horizontal) best gives the force (f_x, f_up) [N], the lift weighted by
@@ -435,7 +446,7 @@ class TerminalDescent:
         c, s_ = math.cos(phi), math.sin(phi)
         w2 = LIFT_WEIGHT * LIFT_WEIGHT
         lever = (f_x * c + w2 * f_up * s_) / (p.pair_thrust * (c * c + w2 * s_ * s_))
-        lever = min(max(lever, p.lever_range[0]), p.lever_range[1])
+        lever = self._clamp_lever(lever)
         thrust = lever * p.pair_thrust
         return lever, (f_x - thrust * c) ** 2 + w2 * (f_up - thrust * s_) ** 2
 
@@ -495,7 +506,7 @@ class TerminalDescent:
         lo, hi = p.swivel_range
         psi = math.atan2(fup_side, fx_side)  # the wanted force's direction, earth axes
         elevation = s.thrust_elevation
-        if (abs(err_x) > s.far_distance and err_x * ground_speed > 0.0
+        if (abs(err_x) > s.far_distance and _leaving(err_x, ground_speed)
                 and not self.committed):
             # far off and drifting further: more along-track force for the same lift
             elevation = s.far_thrust_elevation
@@ -522,8 +533,7 @@ class TerminalDescent:
             # committed to the ground: the lift alone sets the lever (a forward push fitted
             # with it held a committed ship 5-16 cm up for 12 s while a head gust carried
             # it 30 m back: light seed 49)
-            lever = min(max(fup_side / (p.pair_thrust * math.sin(line)), p.lever_range[0]),
-                        p.lever_range[1])
+            lever = self._clamp_lever(fup_side / (p.pair_thrust * math.sin(line)))
         else:
             lever = self._line_fit(line, fx_side, fup_side)[0]
         lo_lever, hi_lever = p.lever_range
