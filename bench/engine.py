@@ -42,7 +42,7 @@ from scipy.integrate import solve_ivp
 from airship_dt_control import dt
 from airship_dt_control.dt import examples
 
-from .timing import best_time
+from .timing import best_time, best_times_interleaved
 
 __all__ = ["bench_engine"]
 
@@ -276,10 +276,13 @@ def bench_engine(*, repeats: int = 30, batch_size: int = 1000, builds: bool = Tr
         ta.propagate_until(T_END, sensitivities=sens_8)
 
     params_8()
-    plain_s = best_time(plain, repeats, min_time=0.3)
-    sens_s = best_time(with_sens, repeats, min_time=0.3)
-    sens_p_s = best_time(params_only, repeats, min_time=0.3)
-    sens_8_s = best_time(params_8, repeats, min_time=0.3)
+    # interleaved (5 rounds of 0.1 s each): the ratios compare like moments of the machine
+    # (one 0.3 s block after another once gave 3.48 propagations, the runs after it 2.85)
+    times = best_times_interleaved({"plain": plain, "sens": with_sens,
+                                    "params": params_only, "params_8": params_8},
+                                   rounds=5, min_time=0.1)
+    plain_s, sens_s = times["plain"], times["sens"]
+    sens_p_s, sens_8_s = times["params"], times["params_8"]
     out["sensitivity_cost_params_only"] = sens_p_s / plain_s
     rows.append((f"sensitivities, {len(SENS_PARAMS)} parameters only",
                  f"{sens_p_s * 1e3:.4f} ms",

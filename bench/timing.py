@@ -6,7 +6,7 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["best_time"]
+__all__ = ["best_time", "best_times_interleaved"]
 
 
 def best_time(fn: Callable[[], Any], repeats: int, min_time: float = 0.0) -> float:
@@ -21,4 +21,17 @@ def best_time(fn: Callable[[], Any], repeats: int, min_time: float = 0.0) -> flo
         fn()
         best = min(best, time.perf_counter() - t0)
         n += 1
+    return best
+
+
+def best_times_interleaved(fns: dict[str, Callable[[], Any]], rounds: int,
+                           min_time: float) -> dict[str, float]:
+    """The best wall time [s] of each of ``fns`` over ``rounds`` rounds, each round timing
+    every function in turn for at least ``min_time`` seconds: a ratio of two of them then
+    compares runs that met the same spells of a shared machine's load, where one block
+    after the other can put a passing slowdown all on one side."""
+    best = {name: float("inf") for name in fns}
+    for _ in range(rounds):
+        for name, fn in fns.items():
+            best[name] = min(best[name], best_time(fn, 1, min_time=min_time))
     return best
