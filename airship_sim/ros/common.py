@@ -6,7 +6,7 @@ SIGTERM raise KeyboardInterrupt in the main thread (rclpy's own signal handler i
 node can finish its work (drain queues, close files) while its context is still valid; exit 0.
 The interrupt is held back while :meth:`HotLane.take` moves messages from the middleware to their
 callbacks, and raised when the batch is done: a message already taken from DDS but not yet handed
-to its callback would otherwise be lost (the recorder lost one in 4000 so under load in CI).
+to its callback would otherwise be lost (in CI, under load, the recorder lost one of 4000).
 Bad parameters give one error line and exit code 2.
 
 ``HotLane``: the subscriptions on a node's critical path (the simulator's command, the
