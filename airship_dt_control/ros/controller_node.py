@@ -12,6 +12,12 @@ with the state's time), /controller/diagnostics (DiagnosticArray: cycle and solv
 iterations, residual norms, mode, time to go) and /controller/path (nav_msgs/Path, the predicted
 path when the controller gives one).
 
+With ``wait_for`` (``/topic:N`` entries naming its own topics), the node subscribes to the state
+only once each of those publishers has N matched subscriptions (the middleware's count, not the
+graph's): a simulator that waits for the controller's subscriptions then starts only when, say,
+the recorder will receive the first command (run_landing: a recorder matched 7 ticks late had
+missed the first 7 commands).
+
 The four subscriptions are on the node's hot lane (airship_sim.ros.common.HotLane: one small
 wait set, no executor round per message), so a lock-step tick costs the controller's cycle and
 two publishes. A state whose stamp was already answered (the simulator re-publishes a tick's
@@ -48,18 +54,24 @@ from airship_sim.ros.common import (
     ConfigError,
     HotLane,
     check_ranges,
+    declare_string_array,
     float_range,
+    get_string_array,
     int_range,
     run_node,
     steady_clock,
     topic_qos,
 )
-from airship_sim.ros.simulator_node import resolve_scenario
+from airship_sim.ros.simulator_node import parse_wait_for, resolve_scenario
 from airship_sim.scenario import Scenario, load_scenario
 
 from .controllers import ControllerAdapter, build_controller, control_info, mode_level
 
 NODE_NAME = "controller"
+
+
+#: the controller's topics (what its wait_for may name)
+PUBLISHED = ("/airship/actuator_cmd", "/controller/diagnostics", "/controller/path")
 
 
 def ballast_dropped(scenario: Scenario, t: float, altitude: float, already: bool) -> bool:
@@ -138,7 +150,22 @@ class ControllerNode(Node):
             description="before subscribing, run one cycle of a throwaway controller at the "
                         "scenario's initial state (compiles its kernels outside the run)",
             **ro))
+        declare_string_array(self, "wait_for",
+                             "before subscribing to the state, wait until each of this node's "
+                             "topics /topic:N has N matched subscriptions (a recorder then "
+                             "misses none of its messages); empty: subscribe at once")
+        self.declare_parameter("ready_timeout_s", 600.0, ParameterDescriptor(
+            description="wait at most this long for wait_for [s], then subscribe anyway",
+            floating_point_range=float_range(0.0, 3600.0), **ro))
         p = self.get_parameter
+        try:
+            self.wait_for = parse_wait_for(get_string_array(self, "wait_for"))
+        except ValueError as exc:
+            raise ConfigError(str(exc)) from None
+        unknown = sorted({t for t, _ in self.wait_for} - set(PUBLISHED))
+        if unknown:
+            raise ConfigError(f"wait_for: {unknown} not published by the controller "
+                              f"(it publishes {list(PUBLISHED)})")
         path = resolve_scenario(str(p("scenario").value))
         kind = str(p("controller").value)
         try:
@@ -167,7 +194,38 @@ class ControllerNode(Node):
         self.pub_diag = self.create_publisher(DiagnosticArray, "/controller/diagnostics",
                                               q("/controller/diagnostics"))
         self.pub_path = self.create_publisher(Path, "/controller/path", q("/controller/path"))
+        self._own = {"/airship/actuator_cmd": self.pub_cmd,
+                     "/controller/diagnostics": self.pub_diag, "/controller/path": self.pub_path}
         self.hot = HotLane(self)
+        self.last_cmd_msg: JointState | None = None
+        self.repeated = 0
+        self._stale_timer = self.create_timer(0.2, self._check_stale, clock=steady_clock())
+        self._t_ready = time.monotonic()
+        self._ready_timer = self.create_timer(0.02, self._check_ready, clock=steady_clock())
+        self._check_ready()
+        self.get_logger().info(
+            f"controller {kind} for scenario {self.scenario.name}"
+            + ("" if warm is None else f" (warm-up {warm[0]:.2f} s{warm[1]})"))
+
+    def _matched(self) -> bool:
+        """Every wait_for publisher has its matched subscriptions (the middleware's count)."""
+        return all(self._own[t].get_subscription_count() >= n for t, n in self.wait_for)
+
+    def _check_ready(self) -> None:
+        """Subscribe to the state once the publishers are matched (or the timeout passed):
+        a simulator in lock-step waits for these subscriptions before its first tick."""
+        if self._ready_timer is None:
+            return
+        timeout = float(self.get_parameter("ready_timeout_s").value)
+        if not self._matched():
+            if time.monotonic() - self._t_ready < timeout:
+                return
+            self.get_logger().warning(f"not every wait_for subscription matched within "
+                                      f"{timeout:g} s; subscribing anyway")
+        self._ready_timer.cancel()
+        self.destroy_timer(self._ready_timer)
+        self._ready_timer = None
+        q = topic_qos
         # events first: a ballast drop is known before the state of the same tick
         self.hot.subscribe(String, "/airship/events", self._on_event, q("/airship/events"))
         self.hot.subscribe(JointState, "/airship/actuators", self._on_actuators,
@@ -176,12 +234,6 @@ class ControllerNode(Node):
                            q("/airship/wind", depth=100))
         self.hot.subscribe(Odometry, "/airship/odom", self._on_odom,
                            q("/airship/odom", depth=100))
-        self.last_cmd_msg: JointState | None = None
-        self.repeated = 0
-        self._stale_timer = self.create_timer(0.2, self._check_stale, clock=steady_clock())
-        self.get_logger().info(
-            f"controller {kind} for scenario {self.scenario.name}"
-            + ("" if warm is None else f" (warm-up {warm[0]:.2f} s{warm[1]})"))
 
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
         reason = check_ranges(self, params)

@@ -222,7 +222,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                  logs / "recorder.log")
     ctl = _start("airship_dt_control.ros.controller_node",
                  ["--params-file", str(CONFIG / "controller.yaml"),
-                  "-p", f"controller:={a.controller}", "-p", f"scenario:={scen_path}"], env,
+                  "-p", f"controller:={a.controller}", "-p", f"scenario:={scen_path}",
+                  "-p", "wait_for:=['/airship/actuator_cmd:2', '/controller/diagnostics:1']"],
+                 env,
                  logs / "controller.log")
     wait_for = "['/airship/odom:2', '/airship/actuators:2', '/airship/wind:2', " \
                "'/airship/actuator_cmd:2', '/controller/diagnostics:1', '/airship/events:1']"
