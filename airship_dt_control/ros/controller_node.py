@@ -60,6 +60,7 @@ from airship_sim.ros.common import (
     int_range,
     run_node,
     steady_clock,
+    subscriber_count,
     topic_qos,
 )
 from airship_sim.ros.simulator_node import parse_wait_for, resolve_scenario
@@ -194,8 +195,6 @@ class ControllerNode(Node):
         self.pub_diag = self.create_publisher(DiagnosticArray, "/controller/diagnostics",
                                               q("/controller/diagnostics"))
         self.pub_path = self.create_publisher(Path, "/controller/path", q("/controller/path"))
-        self._own = {"/airship/actuator_cmd": self.pub_cmd,
-                     "/controller/diagnostics": self.pub_diag, "/controller/path": self.pub_path}
         self.hot = HotLane(self)
         self.last_cmd_msg: JointState | None = None
         self.repeated = 0
@@ -209,7 +208,7 @@ class ControllerNode(Node):
 
     def _matched(self) -> bool:
         """Every wait_for publisher has its matched subscriptions (the middleware's count)."""
-        return all(self._own[t].get_subscription_count() >= n for t, n in self.wait_for)
+        return all(subscriber_count(self, t) >= n for t, n in self.wait_for)
 
     def _check_ready(self) -> None:
         """Subscribe to the state once the publishers are matched (or the timeout passed):

@@ -264,6 +264,15 @@ def rclpy_qos_from_bag(offered: Sequence[QosProfile], depth: int) -> QoSProfile:
     )
 
 
+def subscriber_count(node: Node, topic: str) -> int:
+    """How many subscriptions ``topic`` has, seen from ``node``: on a topic the node publishes,
+    those matched with its publisher (the middleware's count: a reader already in the graph
+    may not be matched yet, and misses what is published meanwhile); otherwise the graph's."""
+    counts = [pub.get_subscription_count() for pub in node.publishers
+              if pub.topic_name == topic]
+    return max(counts) if counts else node.count_subscribers(topic)
+
+
 def declare_string_array(node: Node, name: str, description: str, read_only: bool = True) -> None:
     """Declare a string-array parameter whose default is empty (rclpy cannot type ``[]``).
 

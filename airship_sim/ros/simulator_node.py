@@ -74,6 +74,7 @@ from .common import (
     float_range,
     run_node,
     steady_clock,
+    subscriber_count,
     topic_qos,
 )
 
@@ -291,12 +292,9 @@ class SimulatorNode(Node):
 
     # -- start ----------------------------------------------------------------------------------
     def _ready(self) -> bool:
-        """Every wait_for topic has its subscribers: for this node's own topics the matched
-        subscriptions of its publisher (the middleware's count: a reader seen in the graph
-        may not be matched yet), for the others the graph's count."""
-        own = {pub.topic_name: pub for pub in self.publishers}
-        return all((own[t].get_subscription_count() if t in own else self.count_subscribers(t))
-                   >= n for t, n in self.wait_for)
+        """Every wait_for topic has its subscribers (matched ones on this node's own topics:
+        :func:`subscriber_count`)."""
+        return all(subscriber_count(self, t) >= n for t, n in self.wait_for)
 
     def _check_ready(self) -> None:
         waited = time.monotonic() - self._t_start
