@@ -54,6 +54,7 @@ from scipy.optimize import brentq
 from airship_dt_control import dt
 
 from . import comparators
+from .control import Command, ControlInfo
 from .dynamics import (
     INPUT_NAMES,
     STATE_NAMES,
@@ -68,8 +69,6 @@ from .wind import WindModel, WindSegment
 __all__ = [
     "SWIVEL_LIMIT_EPS",
     "AirshipSimulator",
-    "Command",
-    "ControlInfo",
     "Controller",
     "LimitStatus",
     "SimEvent",
@@ -115,23 +114,6 @@ def airship_model(vehicle: VehicleConfig) -> dt.Model:
     if key not in _MODELS:
         _MODELS[key] = build_airship_model(vehicle, command_limits=False)
     return _MODELS[key]
-
-
-@dataclass(frozen=True)
-class Command:
-    """Actuator commands held over a tick: swivels [rad] (side: 0 forward, pi/2 up;
-    rear: 0 aft, pi/2 thrusting up), levers [1] (fraction of T_max(V)), elevator [rad]
-    (> 0 trailing edge down)."""
-
-    side_swivel: float = 0.0
-    side_lever: float = 0.0
-    rear_swivel: float = 0.0
-    rear_lever: float = 0.0
-    elevator: float = 0.0
-
-    def as_array(self) -> FloatArray:
-        return np.array([self.side_swivel, self.side_lever, self.rear_swivel,
-                         self.rear_lever, self.elevator], dtype=float)
 
 
 @dataclass(frozen=True)
@@ -192,21 +174,6 @@ class SimStep:
     @property
     def done(self) -> bool:
         return self.outcome != "running"
-
-
-@dataclass(frozen=True)
-class ControlInfo:
-    """What a controller sees besides (t, state): the scenario, the tick index, the
-    time to go to the landing time T [s], the current mass properties, whether the
-    ballast has dropped, and the wind at t [m/s, earth axes] as the simulator knows it."""
-
-    scenario: Scenario
-    tick: int
-    time_to_go: float
-    mass: MassProperties
-    ballast_dropped: bool
-    wind_u: float
-    wind_w: float
 
 
 Controller = Callable[[float, FloatArray, ControlInfo], Command]
