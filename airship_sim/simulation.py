@@ -32,7 +32,12 @@ not), and the swivel servo, a rate limit around a first-order lag towards a cons
 command, has a closed-form path inside a tick (:func:`swivel_path`): at the rate limit
 from the tick's start until |command - mu| = rate * tau, then exponential. The onset
 times of every limit are reported exactly (:attr:`SimStep.limit_times`,
-:attr:`SimulationResult.limit_first_hit`) without any work in the integrator.
+:attr:`SimulationResult.limit_first_hit`) without any work in the integrator, and so are
+the times spent at them (:class:`LimitDurations`: the side swivel at a range end and
+rate-limited from :func:`swivel_path`, the levers and the elevator at a limit for the
+whole tick of a held command). A command the controller asks for outside the limits (by
+more than :data:`LIMIT_TOL`) is counted before the clamp
+(:attr:`AirshipSimulator.limits_exceeded`, :attr:`SimulationResult.actuator_limits_exceeded`).
 
 Frames and units as :mod:`airship_sim.dynamics` (earth x along track, z down; body FRD
 at the CV; SI, angles in rad). One model (one compiled kernel) per process serves every
@@ -67,9 +72,12 @@ from .vehicle import MassProperties, VehicleConfig, drop_tank
 from .wind import WindModel, WindSegment
 
 __all__ = [
+    "LIMIT_TOL",
+    "SATURATION_KEYS",
     "SWIVEL_LIMIT_EPS",
     "AirshipSimulator",
     "Controller",
+    "LimitDurations",
     "LimitStatus",
     "SimEvent",
     "SimStep",
@@ -81,6 +89,8 @@ __all__ = [
     "simulate",
     "swivel_limit_time",
     "swivel_path",
+    "swivel_rate_limited_time",
+    "swivel_time_at",
     "tick_times",
 ]
 
@@ -92,6 +102,9 @@ _INTEGRATORS = ("dt", "rk4", "dop853")
 _NO_LEVEL = -1.0e4
 #: a swivel within this of a range end [rad] is at the limit
 SWIVEL_LIMIT_EPS = 1e-6
+#: a command entry beyond its limit by more than this [rad for swivels and the elevator,
+#: 1 for levers] exceeds it; a clamped lever or elevator within this of a limit is at it
+LIMIT_TOL = 1e-9
 #: RK4 legs are checked for the touchdown / altitude crossing every max(_RK4_CHUNK steps,
 #: _RK4_CHECK seconds) (a compiled call per chunk; the DT and DOP853 check every step)
 _RK4_CHUNK = 16
@@ -141,6 +154,40 @@ class LimitStatus:
         return tuple(k for k, v in self.__dict__.items() if v)
 
 
+#: the actuators whose time at a limit :class:`LimitDurations` gives
+SATURATION_KEYS = ("side_swivel", "side_lever", "rear_lever", "elevator")
+
+
+@dataclass(frozen=True)
+class LimitDurations:
+    """Time [s] the actuators spend at their limits, over a tick or a run (exact).
+
+    side_swivel: the side swivel within :data:`SWIVEL_LIMIT_EPS` of a range end (side
+    0 / 120 deg), from the closed-form :func:`swivel_path` (:func:`swivel_time_at`);
+    side_lever, rear_lever: the applied (clamped) lever command within :data:`LIMIT_TOL`
+    of -50 % or 100 %; elevator: the applied elevator within :data:`LIMIT_TOL` of +-its
+    limit (held commands: the whole tick or none of it); swivel_rate_limited: the side
+    swivel moving at its rate limit (5 deg/s, :func:`swivel_rate_limited_time`).
+    """
+
+    side_swivel: float = 0.0
+    side_lever: float = 0.0
+    rear_lever: float = 0.0
+    elevator: float = 0.0
+    swivel_rate_limited: float = 0.0
+
+    def __add__(self, other: LimitDurations) -> LimitDurations:
+        return LimitDurations(self.side_swivel + other.side_swivel,
+                              self.side_lever + other.side_lever,
+                              self.rear_lever + other.rear_lever,
+                              self.elevator + other.elevator,
+                              self.swivel_rate_limited + other.swivel_rate_limited)
+
+    def saturated(self) -> dict[str, float]:
+        """{actuator: time at a limit [s]} for :data:`SATURATION_KEYS`."""
+        return {k: float(getattr(self, k)) for k in SATURATION_KEYS}
+
+
 @dataclass(frozen=True)
 class SimEvent:
     """Something located inside a tick: ``"ballast_drop"`` or ``"touchdown"``."""
@@ -158,7 +205,8 @@ class SimStep:
     when touched down (``outcome`` "touchdown") or past max_time ("time_limit"),
     else "running"; the events inside the tick; the applied (clamped) command; the
     tick's wind; limit status; integrator steps taken; limit_times: (name, first time
-    [s] in the tick the limit is active), exact (see :class:`LimitStatus`).
+    [s] in the tick the limit is active), exact (see :class:`LimitStatus`); durations:
+    the time [s] in the tick at each limit (:class:`LimitDurations`).
     """
 
     t: float
@@ -170,6 +218,7 @@ class SimStep:
     limits: LimitStatus
     n_steps: int
     limit_times: tuple[tuple[str, float], ...] = ()
+    durations: LimitDurations = field(default_factory=LimitDurations)
 
     @property
     def done(self) -> bool:
@@ -201,7 +250,12 @@ class SimulationResult:
     t (n,) [s]; states (n, 10); commands (n, 5) applied over the tick ending at t (row 0:
     the first command); wind (n, 2) u_g, w_g [m/s] at t; events; touchdown report (None
     without touchdown); the union of the actuator limits hit and the first time [s]
-    each was hit (exact, :class:`LimitStatus`); outcome; integrator steps; wall time [s].
+    each was hit (exact, :class:`LimitStatus`); outcome; integrator steps; wall time [s];
+    actuator_limits_exceeded: how many of the controller's commands lay outside the
+    actuator limits (by more than :data:`LIMIT_TOL`, before the clamp); saturated_time
+    {side_swivel, side_lever, rear_lever, elevator: time at a limit [s]} and
+    swivel_rate_limited_time [s] (the side swivel at its rate limit), exact
+    (:class:`LimitDurations`).
     """
 
     scenario: Scenario
@@ -218,6 +272,10 @@ class SimulationResult:
     wall_time: float
     final_state: FloatArray = field(default_factory=lambda: np.zeros(0))
     limit_first_hit: dict[str, float] = field(default_factory=dict)
+    actuator_limits_exceeded: int = 0
+    saturated_time: dict[str, float] = field(
+        default_factory=lambda: dict.fromkeys(SATURATION_KEYS, 0.0))
+    swivel_rate_limited_time: float = 0.0
 
     def series(self, name: str) -> FloatArray:
         """One state's history by name (STATE_NAMES)."""
@@ -471,6 +529,10 @@ class AirshipSimulator:
         self.ballast_dropped = sc.ballast_drop is None
         self.outcome = "running"
         self.tick = 0
+        #: commands given to :meth:`advance` outside the actuator limits since the reset
+        self.limits_exceeded = 0
+        #: time at the actuator limits since the reset [s]
+        self.limit_durations = LimitDurations()
         #: (tick start [s], tick end [s], input vector) of every tick so far, for replays
         self.schedule: list[tuple[float, float, FloatArray]] = []
         return SimStep(self.time, self.state.copy(), self.outcome, (), Command(), None,
@@ -496,8 +558,10 @@ class AirshipSimulator:
         return math.hypot(ur, wr)
 
     def _clamp(self, cmd: Command) -> tuple[Command, LimitStatus]:
+        """The command clipped to the scenario's actuator limits, and the limits active
+        (``command_clamped``: an entry lay beyond its limit by more than LIMIT_TOL)."""
         lim = self.scenario.actuator_limits
-        eps = 1e-9
+        eps = LIMIT_TOL
 
         def clip(v: float, lo: float, hi: float) -> float:
             return min(max(v, lo), hi)
@@ -545,8 +609,11 @@ class AirshipSimulator:
     def advance(self, t_next: float, command: Command) -> SimStep:
         """Integrate from the current time to ``t_next`` [s] with ``command`` held.
 
-        Returns the :class:`SimStep`; after touchdown or past ``max_time`` it is done
-        and further calls raise RuntimeError.
+        ``command`` is the controller's, as it asked for it: it is clamped to the
+        scenario's actuator limits here, and counted in :attr:`limits_exceeded` when an
+        entry lay beyond its limit by more than :data:`LIMIT_TOL`. Returns the
+        :class:`SimStep`; after touchdown or past ``max_time`` it is done and further
+        calls raise RuntimeError.
         """
         if self.outcome != "running":
             raise RuntimeError(f"the simulation has ended ({self.outcome}); call reset()")
@@ -570,9 +637,34 @@ class AirshipSimulator:
         status = LimitStatus(status.command_clamped, "swivel_at_limit" in names,
                              status.swivel_rate_limited, status.thrust_at_limit,
                              status.elevator_at_limit)
+        durations = self._limit_durations(t0, x0, cmd)
+        if status.command_clamped:
+            self.limits_exceeded += 1
+        self.limit_durations = self.limit_durations + durations
         self.tick += 1
         return SimStep(self.time, x.copy(), self.outcome, tuple(events), cmd, seg, status,
-                       n_steps, onsets)
+                       n_steps, onsets, durations)
+
+    def _limit_durations(self, t0: float, x0: FloatArray, cmd: Command) -> LimitDurations:
+        """Time [s] in the tick [t0, self.time] at each limit with the clamped ``cmd``
+        held (:class:`LimitDurations`)."""
+        lim = self.scenario.actuator_limits
+        tau = self.vehicle.propulsion.swivel_time_constant
+        span = self.time - t0
+        mu0 = float(x0[IDX["mu_side"]])
+        swivel = sum(swivel_time_at(mu0, cmd.side_swivel, b, lim.swivel_rate, tau, span)
+                     for b in (lim.side_swivel_min, lim.side_swivel_max))
+
+        def at(v: float, *bounds: float) -> float:
+            return span if any(abs(v - b) <= LIMIT_TOL for b in bounds) else 0.0
+
+        return LimitDurations(
+            side_swivel=swivel,
+            side_lever=at(cmd.side_lever, lim.lever_min, lim.lever_max),
+            rear_lever=at(cmd.rear_lever, lim.lever_min, lim.lever_max),
+            elevator=at(cmd.elevator, -lim.elevator, lim.elevator),
+            swivel_rate_limited=swivel_rate_limited_time(mu0, cmd.side_swivel,
+                                                         lim.swivel_rate, tau, span))
 
     def _limit_onsets(self, t0: float, x0: FloatArray, cmd: Command, raw_cmd: Command,
                       status: LimitStatus) -> tuple[tuple[str, float], ...]:
@@ -697,6 +789,45 @@ def swivel_path(mu0: float, command: float, rate: float, tau: float,
         return mu0 + sgn * rate * dt_
     gap = min(a, rate * tau)
     return command - sgn * gap * math.exp(-(dt_ - t_lin) / tau)
+
+
+def _swivel_reach_time(a: float, y: float, rate: float, tau: float) -> float:
+    """Time [s] the swivel of :func:`swivel_path` takes to move a distance y [rad] towards
+    a command a [rad] away (0 <= y; infinite for y >= a, which it only approaches)."""
+    if y >= a:
+        return math.inf
+    lin = max(a - rate * tau, 0.0)  # the distance covered at the rate limit
+    if y <= lin:
+        return y / rate
+    return lin / rate + tau * math.log(min(a, rate * tau) / (a - y))
+
+
+def swivel_time_at(mu0: float, command: float, bound: float, rate: float, tau: float,
+                   dt_: float, eps: float = SWIVEL_LIMIT_EPS) -> float:
+    """Time [s] within [0, dt_] that the swivel of :func:`swivel_path` (from mu0 with
+    ``command`` held, both rad) spends within eps [rad] of ``bound`` (a range end). The
+    path moves monotonically towards the command, so that time is one interval, between
+    the times it reaches the near and the far edge of the band (exact inverse of the
+    closed form)."""
+    d = command - mu0
+    if d == 0.0:
+        return dt_ if abs(mu0 - bound) <= eps else 0.0
+    sgn = 1.0 if d > 0.0 else -1.0
+    a = abs(d)
+    centre = sgn * (bound - mu0)  # the band's centre as a distance along the path
+    y_in, y_out = max(centre - eps, 0.0), centre + eps
+    if y_in > y_out or y_in >= a:
+        return 0.0
+    t_in = min(_swivel_reach_time(a, y_in, rate, tau), dt_)
+    t_out = min(_swivel_reach_time(a, y_out, rate, tau), dt_)
+    return max(t_out - t_in, 0.0)
+
+
+def swivel_rate_limited_time(mu0: float, command: float, rate: float, tau: float,
+                             dt_: float) -> float:
+    """Time [s] within [0, dt_] that the swivel of :func:`swivel_path` moves at its rate
+    limit: from the start while |command - mu| > rate * tau."""
+    return min(max(abs(command - mu0) - rate * tau, 0.0) / rate, dt_)
 
 
 def swivel_limit_time(mu0: float, command: float, bound: float, rate: float, tau: float,
@@ -859,5 +990,8 @@ def simulate(scenario: Scenario, controller: Controller | None = None, *,
         scenario=scenario, integrator=integrator, t=np.array(ts), states=np.array(xs),
         commands=np.array(cs), wind=np.array(ws), events=tuple(events), touchdown=report,
         limits_hit=frozenset(hit), outcome=outcome, n_steps=n_steps, wall_time=wall,
-        final_state=sim.state.copy(), limit_first_hit=first_hit)
+        final_state=sim.state.copy(), limit_first_hit=first_hit,
+        actuator_limits_exceeded=sim.limits_exceeded,
+        saturated_time=sim.limit_durations.saturated(),
+        swivel_rate_limited_time=sim.limit_durations.swivel_rate_limited)
 

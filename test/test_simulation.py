@@ -9,15 +9,17 @@ import math
 import numpy as np
 import pytest
 
+from airship_sim.control import Command, ControlInfo
 from airship_sim.scenario import BallastDropConfig, Scenario, load_scenario, scenario_dir
 from airship_sim.simulation import (
     IDX,
+    LIMIT_TOL,
     SWIVEL_LIMIT_EPS,
     AirshipSimulator,
-    Command,
-    ControlInfo,
     simulate,
     swivel_path,
+    swivel_rate_limited_time,
+    swivel_time_at,
 )
 from airship_sim.vehicle import MassProperties, drop_tank
 
@@ -257,6 +259,84 @@ def test_swivel_closed_form_matches_the_integrated_servo(mu90: Scenario) -> None
     quiet = simulate(mu90, lambda t, x, info: Command(side_swivel=math.radians(90.0),
                                                       side_lever=0.3), max_time=20.0)
     assert "swivel_at_limit" not in quiet.limits_hit
+
+
+def test_commands_beyond_the_limits_are_counted_before_the_clamp(mu90: Scenario) -> None:
+    """Every command with an entry beyond its limit by more than LIMIT_TOL counts once;
+    commands at the limits (or beyond by less than LIMIT_TOL) count none."""
+    lim = mu90.actuator_limits
+    beyond = [Command(side_swivel=math.radians(150.0), side_lever=0.3),
+              Command(side_swivel=1.0, side_lever=lim.lever_max + 1e-8),
+              Command(side_swivel=1.0, side_lever=0.3, rear_lever=lim.lever_min - 0.1),
+              Command(side_swivel=1.0, side_lever=0.3, elevator=-lim.elevator - 1e-6),
+              Command(side_swivel=1.0, side_lever=0.3, rear_swivel=lim.rear_swivel_max + 1.0)]
+    for cmd in beyond:
+        res = simulate(mu90, lambda t, x, info, c=cmd: c, max_time=5.0)
+        assert res.actuator_limits_exceeded == 50, cmd
+    at = Command(side_swivel=lim.side_swivel_max + 0.5 * LIMIT_TOL, side_lever=lim.lever_max,
+                 rear_swivel=lim.rear_swivel_min, rear_lever=lim.lever_min,
+                 elevator=lim.elevator)
+    assert simulate(mu90, lambda t, x, info: at, max_time=5.0).actuator_limits_exceeded == 0
+    # every other tick beyond: counted per command, not per tick of the run
+    res = simulate(mu90, lambda t, x, info: beyond[0] if info.tick % 2 else at, max_time=5.0)
+    assert res.actuator_limits_exceeded == 25
+    sim = AirshipSimulator(mu90)
+    sim.advance(0.1, beyond[1])
+    sim.advance(0.2, at)
+    assert sim.limits_exceeded == 1
+    sim.reset()
+    assert sim.limits_exceeded == 0
+
+
+def test_time_at_the_limits_against_a_hand_computed_case(mu90: Scenario) -> None:
+    """mu90: side swivel 70 deg, tau 0.5 s, 5 deg/s. Commanded to its 120 deg end it moves
+    at the rate limit for (50 - 2.5) / 5 = 9.5 s and arrives within SWIVEL_LIMIT_EPS of the
+    end tau ln(2.5 deg / eps) later; levers and elevator held at their limits for 20 s."""
+    lim = mu90.actuator_limits
+    cmd = Command(side_swivel=lim.side_swivel_max, side_lever=lim.lever_max,
+                  rear_lever=lim.lever_min, elevator=-lim.elevator)
+    res = simulate(mu90, lambda t, x, info: cmd, max_time=20.0)
+    assert res.outcome == "time_limit" and res.actuator_limits_exceeded == 0
+    t_lin = (math.radians(50.0) - math.radians(2.5)) / math.radians(5.0)
+    assert t_lin == pytest.approx(9.5, abs=1e-12)
+    arrival = t_lin + 0.5 * math.log(math.radians(2.5) / SWIVEL_LIMIT_EPS)
+    assert arrival == pytest.approx(14.8418, abs=1e-4)
+    assert res.swivel_rate_limited_time == pytest.approx(9.5, abs=1e-9)
+    sat = res.saturated_time
+    assert sat["side_swivel"] == pytest.approx(20.0 - arrival, abs=1e-8)
+    assert sat["side_lever"] == pytest.approx(20.0, abs=1e-9)
+    assert sat["rear_lever"] == pytest.approx(20.0, abs=1e-9)
+    assert sat["elevator"] == pytest.approx(20.0, abs=1e-9)
+    # within the limits everywhere: no time at any limit
+    free = simulate(mu90, lambda t, x, info: Command(side_swivel=math.radians(71.0),
+                                                     side_lever=0.3), max_time=5.0)
+    assert free.saturated_time == dict.fromkeys(sat, 0.0)
+    assert free.swivel_rate_limited_time == 0.0  # 1 deg < rate tau = 2.5 deg
+    assert free.actuator_limits_exceeded == 0
+
+
+def test_swivel_time_at_a_range_end_is_the_closed_forms_band_time() -> None:
+    rate, tau, eps = math.radians(5.0), 0.5, SWIVEL_LIMIT_EPS
+    top = math.radians(120.0)
+    # leaving the end at the rate limit: eps / rate
+    assert swivel_time_at(top, math.radians(90.0), top, rate, tau, 0.1) == pytest.approx(
+        eps / rate, rel=1e-9)
+    # resting at the end it is commanded to: the whole tick; far from it: none
+    assert swivel_time_at(top, top, top, rate, tau, 0.1) == 0.1
+    assert swivel_time_at(math.radians(60.0), math.radians(90.0), top, rate, tau, 5.0) == 0.0
+    # arriving inside a short tick (the exponential phase only: 1 deg < rate tau)
+    mu0 = top - math.radians(1.0)
+    arrive = tau * math.log(math.radians(1.0) / eps)
+    assert swivel_time_at(mu0, top, top, rate, tau, 10.0) == pytest.approx(10.0 - arrive,
+                                                                          rel=1e-12)
+    assert swivel_rate_limited_time(mu0, top, rate, tau, 10.0) == 0.0
+    assert swivel_rate_limited_time(0.0, top, rate, tau, 10.0) == 10.0
+    # against the closed form sampled finely
+    mu0 = top - math.radians(3.0)
+    ts = np.linspace(0.0, 12.0, 240_001)
+    inside = np.array([abs(swivel_path(mu0, top, rate, tau, t) - top) <= eps for t in ts])
+    sampled = inside.mean() * 12.0
+    assert swivel_time_at(mu0, top, top, rate, tau, 12.0) == pytest.approx(sampled, abs=1e-4)
 
 
 def test_rk4_locates_the_drop_inside_long_legs(segments: Scenario) -> None:
