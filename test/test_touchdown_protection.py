@@ -21,8 +21,9 @@ from airship_dt_control.synthesis.descent import (
 )
 from airship_sim import dynamics as dyn
 from airship_sim.atmosphere import STANDARD_GRAVITY
+from airship_sim.control import Command
 from airship_sim.scenario import load_scenario, scenario_dir
-from airship_sim.simulation import Command, simulate
+from airship_sim.simulation import simulate
 from airship_sim.vehicle import MassProperties, added_masses
 
 SC = load_scenario(scenario_dir() / "default_landing.yaml")
@@ -516,10 +517,6 @@ def test_the_sink_guard_acts_beyond_the_envelope_only() -> None:
 
 
 def test_the_phase_names_what_flies_the_ship_between_solves() -> None:
-    from types import SimpleNamespace
-
-    from airship_dt_control.ros.controllers import ControllerAdapter
-
     ctl = DTLandingController(SC, CFG)
     ctl.a = np.zeros(ctl.config.layout.size)
     t_land = SC.landing.landing_time
@@ -532,29 +529,3 @@ def test_the_phase_names_what_flies_the_ship_between_solves() -> None:
     off.a = np.zeros(off.config.layout.size)
     off.landing_time(t_land - floor)
     assert off.phase(t_land + 1.0) == "TERMINAL_HOLD"  # the program at T, held
-    # the ROS adapter reports it on a cycle without a solve (no fresh cycle report)
-    ctl.last_report = SimpleNamespace(mode="TRACKING")
-    adapter = ControllerAdapter(ctl)
-    adapter._last_report = ctl.last_report
-    info = SimpleNamespace(ballast_dropped=False, time_to_go=0.0)
-    x = _state(x_e=SC.landing.target_distance, z_e=-15.0, w=0.25, mu_side=math.pi / 2)
-    assert adapter(t_land + 1.0, x, info).mode == "FINAL_DESCENT"
-
-
-def test_a_nominal_landings_modes_raise_no_warning() -> None:
-    """Every landing now ends in the final descent: its cycles, like the program's and
-    the baseline's phases, are nominal; a failed or unconverged solve is a warning."""
-    from airship_dt_control.ros.controllers import mode_level
-    from airship_sim.ros.messages import OK, WARN
-
-    ctl = DTLandingController(SC, CFG)
-    ctl.a = np.zeros(ctl.config.layout.size)
-    t_land = SC.landing.landing_time
-    floor = ctl.config.terminal_floor  # T is frozen at the scenario's at T - floor
-    phases = {ctl.phase(t) for t in (t_land - 60.0, t_land - floor, t_land - 1.0,
-                                     t_land + 1.0)}
-    assert phases == {"PROGRAM", "TERMINAL_HOLD", "FINAL_DESCENT"}
-    for mode in phases | {"SOLVED", "TRACKING", "APPROACH", "HOVER"}:
-        assert mode_level(mode) == OK, mode
-    for mode in ("NOT_CONVERGED", "HOLD", "FORCED_FAILURE", "SOMETHING_NEW"):
-        assert mode_level(mode) == WARN, mode

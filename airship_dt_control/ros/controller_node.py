@@ -9,7 +9,8 @@ ballast drop). When all three state topics have arrived for one stamp, the full 
 rebuilt (airship_sim.frames via airship_sim.ros.messages) and one controller cycle runs
 (airship_dt_control.ros.controllers); it publishes /airship/actuator_cmd (JointState stamped
 with the state's time), /controller/diagnostics (DiagnosticArray: cycle and solve time,
-iterations, residual norms, mode, time to go) and /controller/path (nav_msgs/Path, the predicted
+iterations, residual norms, mode, time to go, the controller's planned landing time
+``landing_time_planned`` [s]) and /controller/path (nav_msgs/Path, the predicted
 path when the controller gives one).
 
 With ``wait_for`` (``/topic:N`` entries naming its own topics), the node subscribes to the state
@@ -44,6 +45,7 @@ from nav_msgs.msg import Odometry, Path
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.timer import Timer
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
@@ -200,7 +202,8 @@ class ControllerNode(Node):
         self.repeated = 0
         self._stale_timer = self.create_timer(0.2, self._check_stale, clock=steady_clock())
         self._t_ready = time.monotonic()
-        self._ready_timer = self.create_timer(0.02, self._check_ready, clock=steady_clock())
+        self._ready_timer: Timer | None = self.create_timer(0.02, self._check_ready,
+                                                            clock=steady_clock())
         self._check_ready()
         self.get_logger().info(
             f"controller {kind} for scenario {self.scenario.name}"

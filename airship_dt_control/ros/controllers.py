@@ -1,20 +1,18 @@
 """Controller plumbing shared by the controller node and the replay check (pure, no rclpy).
 
-- :func:`build_controller`: ``"dt"`` (airship_dt_control.synthesis.DTLandingController),
-  ``"baseline"`` (``airship_dt_control.synthesis.factory.make_controller("baseline", sc)``
-  when that module exists, else airship_dt_control.synthesis.baseline's factory), or
-  ``"package.module:factory"`` (any factory ``f(scenario) -> controller``; tests use this for
-  their own controllers).
-- :class:`ControllerAdapter`: one control cycle through the offline interface
-  ``controller(t, state, info) -> Command`` (airship_sim.simulation), so that a node runs
-  the very control law of the offline loop (for the DT controller: its re-solve schedule,
-  terminal hold and ballast-drop notification), or, for a controller with only
-  ``commands(t, state)``, that. A controller's ``last_report`` (when it has one) gives
-  the cycle's report values (diagnostics) when the cycle made a new one, else the mode
-  is the controller's ``phase(t)`` when it has one (the DT controller: ``PROGRAM``,
-  ``TERMINAL_HOLD`` or ``FINAL_DESCENT``), else ``PROGRAM`` (the current program applied
-  without a solve); ``predicted_path(t, state)`` the path when there is one.
-- :func:`control_info`: the :class:`airship_sim.simulation.ControlInfo` a controller sees,
+- :func:`build_controller`: ``"dt"`` and ``"baseline"``
+  (:func:`airship_dt_control.synthesis.factory.make_controller`, kinds
+  :data:`~airship_dt_control.synthesis.factory.KINDS`), or ``"package.module:factory"``
+  (any factory ``f(scenario) -> LandingController``; tests use this for their own
+  controllers).
+- :class:`ControllerAdapter`: one control cycle of a
+  :class:`airship_sim.control.LandingController`, called as ``controller(t, state, info)``,
+  so that a node runs the very control law of the offline loop. The controller's
+  ``last_report`` gives the cycle's report values (diagnostics) when the call made a new
+  one; otherwise the cycle's mode is :attr:`~airship_sim.control.CycleMode.PROGRAM` (the
+  current program flown without a solve). ``predicted_path(t, state)`` every n-th cycle;
+  ``planned_landing_time`` [s] every cycle (``landing_time_planned``).
+- :func:`control_info`: the :class:`airship_sim.control.ControlInfo` a controller sees,
   rebuilt from what is on the topics (tick, ballast-drop event, wind).
 """
 
@@ -23,62 +21,48 @@ from __future__ import annotations
 import importlib
 import math
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field, fields, is_dataclass
+from enum import Enum
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
-from airship_dt_control import modes
-from airship_dt_control.modes import NOMINAL_MODES
-from airship_sim.ros.messages import COMMAND_NAMES, OK, WARN, ActuatorCommand
+from airship_sim.control import NOMINAL_MODES, Command, ControlInfo, CycleMode, LandingController
+from airship_sim.ros.messages import OK, WARN, ActuatorCommand
 from airship_sim.scenario import Scenario
-from airship_sim.simulation import ControlInfo
 from airship_sim.vehicle import MassProperties, drop_tank
 
-__all__ = ["ControllerAdapter", "CycleResult", "build_controller", "command_from_result",
+__all__ = ["ControllerAdapter", "CycleResult", "actuator_command", "build_controller",
            "control_info", "mode_level"]
 
-KINDS = ("dt", "baseline")
+FloatArray = NDArray[np.float64]
 
 
-def build_controller(kind: str, scenario: Scenario) -> Any:
-    """The controller object for ``kind`` (see the module docstring); ValueError if unknown."""
-    if kind == "dt":
-        from airship_dt_control.synthesis import DTLandingController
+def build_controller(kind: str, scenario: Scenario) -> LandingController:
+    """The controller ``kind`` (see the module docstring) for ``scenario``; ValueError if
+    the kind is unknown or its factory cannot be imported."""
+    from airship_dt_control.synthesis.factory import KINDS, make_controller
 
-        return DTLandingController(scenario)
-    if kind == "baseline":
-        try:
-            factory_mod = importlib.import_module("airship_dt_control.synthesis.factory")
-        except ImportError:
-            factory_mod = None
-        make = getattr(factory_mod, "make_controller", None)
-        if make is not None:
-            return make("baseline", scenario)
-        try:
-            mod = importlib.import_module("airship_dt_control.synthesis.baseline")
-        except ImportError as exc:
-            raise ValueError(f"controller 'baseline' is not available: {exc}") from None
-        for name in ("BaselineController", "BaselineLandingController", "baseline_controller",
-                     "make_baseline_controller", "make_controller"):
-            factory = getattr(mod, name, None)
-            if factory is not None:
-                return factory(scenario)
-        raise ValueError("airship_dt_control.synthesis.baseline has no controller factory")
+    if kind in KINDS:
+        controller: LandingController = make_controller(kind, scenario)
+        return controller
     if ":" in kind:
         modname, _, attr = kind.partition(":")
         try:
             factory = getattr(importlib.import_module(modname), attr)
         except (ImportError, AttributeError) as exc:
             raise ValueError(f"controller {kind!r}: {exc}") from None
-        return factory(scenario)
-    raise ValueError(f"controller {kind!r}: expected dt, baseline or package.module:factory")
+        made: LandingController = factory(scenario)
+        return made
+    raise ValueError(f"controller {kind!r}: expected one of {', '.join(KINDS)} or "
+                     f"package.module:factory")
 
 
 def mode_level(mode: str) -> int:
-    """The diagnostic level (:data:`airship_sim.ros.messages.OK` or ``WARN``) of a
-    cycle's mode: OK for :data:`airship_dt_control.modes.NOMINAL_MODES`, WARN for any other."""
+    """The diagnostic level (:data:`airship_sim.ros.messages.OK` or ``WARN``) of a cycle's
+    mode: OK for :data:`airship_sim.control.NOMINAL_MODES`, WARN for any other."""
     return OK if mode in NOMINAL_MODES else WARN
 
 
@@ -98,38 +82,31 @@ def control_info(scenario: Scenario, t: float, tick: int, ballast_dropped: bool,
                        ballast_dropped=dropped, wind_u=wind_u, wind_w=wind_w)
 
 
-def command_from_result(result: Any) -> ActuatorCommand:
-    """A controller's answer -> ActuatorCommand: a simulation.Command (side_swivel, ...), a
-    mapping or object with the *_cmd names, or a (command, report) pair."""
-    if isinstance(result, tuple) and len(result) == 2:
-        result = result[0]
-    if hasattr(result, "side_swivel"):
-        return ActuatorCommand(mu_side_cmd=float(result.side_swivel),
-                               lever_side_cmd=float(result.side_lever),
-                               mu_rear_cmd=float(result.rear_swivel),
-                               lever_rear_cmd=float(result.rear_lever),
-                               elevator=float(result.elevator))
-    if isinstance(result, Mapping):
-        return ActuatorCommand(**{n: float(result.get(n, 0.0)) for n in COMMAND_NAMES})
-    return ActuatorCommand.from_any(result)
+def actuator_command(cmd: Command) -> ActuatorCommand:
+    """A controller's :class:`~airship_sim.control.Command` as the ROS command entries."""
+    return ActuatorCommand(mu_side_cmd=float(cmd.side_swivel),
+                           lever_side_cmd=float(cmd.side_lever),
+                           mu_rear_cmd=float(cmd.rear_swivel),
+                           lever_rear_cmd=float(cmd.rear_lever),
+                           elevator=float(cmd.elevator))
 
 
 @dataclass
 class CycleResult:
     """One control cycle: the command, report values (for diagnostics), mode, the wall time
-    of the call [ms], and the predicted path rows (t, x_e, altitude) or None."""
+    of the call [ms], and the predicted path rows (t [s], x_e [m], altitude [m]) or None."""
 
     command: ActuatorCommand
     values: dict[str, Any] = field(default_factory=dict)
-    mode: str = modes.OK
+    mode: str = CycleMode.OK.value
     cycle_ms: float = 0.0
-    path: Any = None
+    path: FloatArray | None = None
 
 
 def _report_values(report: Any) -> dict[str, Any]:
-    if report is None:
-        return {}
-    if is_dataclass(report):
+    """The scalar fields of a cycle report (a dataclass such as
+    :class:`~airship_sim.control.CycleReport`, or a mapping); enums as their values."""
+    if is_dataclass(report) and not isinstance(report, type):
         items = {f.name: getattr(report, f.name) for f in fields(report)}
     elif isinstance(report, Mapping):
         items = dict(report)
@@ -137,8 +114,8 @@ def _report_values(report: Any) -> dict[str, Any]:
         items = dict(vars(report))
     out: dict[str, Any] = {}
     for k, v in items.items():
-        if k == "path":
-            continue
+        if isinstance(v, Enum):
+            v = v.value
         if isinstance(v, (np.floating, np.integer)):
             v = v.item()
         if isinstance(v, (int, float, str, bool)):
@@ -147,56 +124,64 @@ def _report_values(report: Any) -> dict[str, Any]:
 
 
 class ControllerAdapter:
-    """Runs one controller cycle on either interface (see the module docstring).
+    """Runs one cycle of a :class:`~airship_sim.control.LandingController` (see the module
+    docstring).
 
-    ``path_every``: ask ``predicted_path`` every n-th cycle (it costs a propagation); a
-    report that carries a non-empty ``path`` is used every cycle.
+    ``path_every``: ask ``predicted_path`` every n-th cycle (it costs a propagation; 0:
+    never). A path that cannot be predicted is no failure of the cycle: the path is None
+    and ``path_error`` in the values says why.
     """
 
-    def __init__(self, controller: Any, *, path_every: int = 10) -> None:
+    def __init__(self, controller: LandingController, *, path_every: int = 10) -> None:
+        if not callable(controller):
+            raise ValueError(f"controller {controller!r} is not callable")
         self.controller = controller
         self.path_every = max(int(path_every), 0)
         self.cycles = 0
         self._last_report: Any = None
-        self._commands_only = not callable(controller) and hasattr(controller, "commands")
-        if not callable(controller) and not self._commands_only:
-            raise ValueError(f"controller {controller!r} is not callable and has no commands()")
+        self._first_landing_time = math.nan
 
     def __call__(self, t: float, state: Any, info: ControlInfo) -> CycleResult:
         c = self.controller
         x = np.asarray(state, dtype=float)
         self.cycles += 1
         t0 = time.perf_counter()
-        result = c.commands(t, x) if self._commands_only else c(t, x, info)
+        cmd = c(t, x, info)
         cycle_ms = (time.perf_counter() - t0) * 1e3
-        report = getattr(c, "last_report", None)
-        if report is None and isinstance(result, tuple) and len(result) == 2:
-            report = result[1]
-        cmd = command_from_result(result)
+        report = c.last_report
         fresh = report is not None and report is not self._last_report
         self._last_report = report
-        if report is not None and not fresh:
-            # no solve this cycle: the controller's phase when it tells one
-            phase = getattr(c, "phase", None)
-            values: dict[str, Any] = {"mode": phase(t) if callable(phase) else modes.PROGRAM}
-        else:
+        values: dict[str, Any]
+        if fresh:
             values = _report_values(report)
-        mode = str(values.get("mode", modes.OK))
-        path = getattr(report, "path", None)
-        if path is not None and len(path) == 0:
-            path = None
-        if path is None and self.path_every and hasattr(c, "predicted_path") \
-                and (self.cycles - 1) % self.path_every == 0:
+            landing = values.get("landing_time")
+            if math.isnan(self._first_landing_time) and isinstance(landing, float) \
+                    and math.isfinite(landing):
+                self._first_landing_time = landing
+        else:
+            values = {"mode": CycleMode.PROGRAM.value}
+        mode = str(values.get("mode", CycleMode.OK.value))
+        values["mode"] = mode
+        values["landing_time_planned"] = self.planned_landing_time(info)
+        path: FloatArray | None = None
+        if self.path_every and (self.cycles - 1) % self.path_every == 0:
             try:
-                path = c.predicted_path(t, x)
-            except (ValueError, FloatingPointError, np.linalg.LinAlgError):
-                path = None
+                path = np.asarray(c.predicted_path(t, x), dtype=float)
+            except Exception as exc:  # the path is for display: the cycle stands without it
+                values["path_error"] = f"{type(exc).__name__}: {exc}"
             if path is not None and len(path) == 0:
                 path = None
         values.setdefault("time_to_go", info.time_to_go)
         values = {k: (v if not (isinstance(v, float) and math.isnan(v)) else "nan")
                   for k, v in values.items()}
-        return CycleResult(cmd, values, mode, cycle_ms, path)
+        return CycleResult(actuator_command(cmd), values, mode, cycle_ms, path)
 
-
-ControllerFactory = Callable[[Scenario], Any]
+    def planned_landing_time(self, info: ControlInfo) -> float:
+        """The controller's ``planned_landing_time`` [s] (the contract's property); the
+        scenario's landing time T when it gives none (not finite)."""
+        # The DT controller that the factory builds until the rewritten synthesis lands has
+        # no planned_landing_time: the landing_time of its first cycle report stands in.
+        fallback = self._first_landing_time
+        planned = float(getattr(self.controller, "planned_landing_time", fallback))
+        return planned if math.isfinite(planned) else float(
+            info.scenario.landing.landing_time)

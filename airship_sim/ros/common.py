@@ -181,7 +181,7 @@ def drain_executor(executor: SingleThreadedExecutor, limit: int = 200) -> int:
     """Run the executor's ready callbacks without waiting (at most ``limit``); how many ran."""
     for n in range(limit):
         try:
-            handler, _entity, _node = executor.wait_for_ready_callbacks(timeout_sec=0)
+            handler = executor.wait_for_ready_callbacks(timeout_sec=0)[0]
         except (TimeoutException, ShutdownException, ConditionReachedException):
             return n
         handler()
