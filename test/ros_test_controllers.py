@@ -63,13 +63,12 @@ def descend(scenario: Any) -> Fixed:
 
 
 def beyond(scenario: Any) -> Fixed:
-    """:func:`descend` with the side lever commanded at 1.5 (beyond its 100 %) and the
-    elevator at its limit: every command exceeds the limits, and the side lever and the
-    elevator are saturated from the start; planned landing time
-    :data:`BEYOND_PLANNED_LANDING_TIME`."""
-    ini = scenario.initial
+    """:func:`descend` with the side swivel commanded 30 deg beyond its upper end (it runs
+    there at the rate limit and stays) and the elevator at its limit: every command
+    exceeds the limits; planned landing time :data:`BEYOND_PLANNED_LANDING_TIME`."""
     lim = scenario.actuator_limits
-    return Fixed(scenario, Command(ini.side_swivel, 1.5, 0.0, 0.0, lim.elevator),
+    return Fixed(scenario, Command(lim.side_swivel_max + math.radians(30.0), 0.2, 0.0, 0.0,
+                                   lim.elevator),
                  planned_landing_time=BEYOND_PLANNED_LANDING_TIME)
 
 

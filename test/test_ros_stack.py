@@ -57,6 +57,10 @@ def test_landing_touches_down_and_every_node_exits_cleanly(landing: Any) -> None
     assert code == 1 and s["violations"]          # the test controller lands out of limits
     assert s["exit_codes"] == {"simulator": 0, "controller": 0, "recorder": 0}
     assert s["actuator_limits_exceeded"] == 0
+    assert s["saturated_time_s"] == {"side_swivel": 0.0, "side_lever": 0.0,
+                                     "rear_lever": 0.0, "elevator": 0.0}
+    assert s["swivel_rate_limited_time_s"] == 0.0
+    assert s["landing_time_planned_s"] == 30.0    # the scenario's T (the test controller's)
     assert s["clock_monotonic"]
     assert s["messages_dropped"] == 0
     assert 25.0 < s["landing_time_s"] < 40.0

@@ -67,10 +67,34 @@ def _percentile(values: Sequence[float], q: float) -> float:
     return s[lo] + (s[hi] - s[lo]) * (i - lo)
 
 
+#: the actuators of summary.json's ``saturated_time_s``
+SATURATED = ("side_swivel", "side_lever", "rear_lever", "elevator")
+
+
+def _finite(text: str) -> float | None:
+    try:
+        v = float(text)
+    except ValueError:
+        return None
+    return v if math.isfinite(v) else None
+
+
+def _des(store: Any, msg: Any) -> Any:
+    """A bag message deserialized (rosbags' typed message)."""
+    return store.deserialize_cdr(msg.data, msg.msgtype)
+
+
 def summarize_bag(bag: str | os.PathLike[str], scenario: Scenario) -> dict[str, Any]:
-    """Figures of a recorded landing: touchdown figures (the events topic), controller cycle
-    times (its diagnostics: cycle_ms), commands outside the actuator limits, sim time (/clock),
-    messages recorded / dropped (the recorder's counters)."""
+    """Figures of a recorded landing: touchdown figures (the events topic); controller cycle
+    times (its diagnostics: cycle_ms) and its planned landing time ``landing_time_planned_s``
+    [s] (its diagnostics' last finite ``landing_time_planned``, else the scenario's landing
+    time); ``actuator_limits_exceeded``, the commands the controller sent outside the
+    actuator limits (the simulator's count, before its clamp; in a bag without it, the
+    recorded commands outside the limits), ``saturated_time_s`` {side_swivel, side_lever,
+    rear_lever, elevator} [s] each actuator spent at a limit and ``swivel_rate_limited_time_s``
+    [s] the side swivel spent at its rate limit (the simulator's totals; None in a bag
+    without them); sim time (/clock); messages recorded / dropped (the recorder's
+    counters)."""
     from rosbags.typesys import Stores, get_typestore
 
     from airship_sim.ros.messages import (
@@ -84,6 +108,7 @@ def summarize_bag(bag: str | os.PathLike[str], scenario: Scenario) -> dict[str, 
     touchdown: dict[str, Any] | None = None
     events: list[dict[str, Any]] = []
     cycle_ms: list[float] = []
+    planned: float | None = None
     exceeded = 0
     clock_ns = 0
     clock_monotonic = True
@@ -91,18 +116,21 @@ def summarize_bag(bag: str | os.PathLike[str], scenario: Scenario) -> dict[str, 
     last_sim_diag: Any = None
     for msg in reader.messages():
         if msg.topic == "/airship/events":
-            ev = json.loads(store.deserialize_cdr(msg.data, msg.msgtype).data)
+            ev = json.loads(_des(store, msg).data)
             events.append(ev)
             if ev.get("event") == "touchdown":
                 touchdown = ev
         elif msg.topic == "/controller/diagnostics":
-            d = store.deserialize_cdr(msg.data, msg.msgtype)
+            d = _des(store, msg)
             for st in d.status:
                 for kv in st.values:
                     if kv.key == "cycle_ms":
                         cycle_ms.append(float(kv.value))
+                    elif kv.key == "landing_time_planned":
+                        v = _finite(kv.value)
+                        planned = planned if v is None else v
         elif msg.topic == "/airship/actuator_cmd":
-            js = store.deserialize_cdr(msg.data, msg.msgtype)
+            js = _des(store, msg)
             vals = dict(zip(js.name, js.position, strict=False))
             for n in COMMAND_NAMES:
                 lo, hi = limits.range_of(n)
@@ -113,18 +141,27 @@ def summarize_bag(bag: str | os.PathLike[str], scenario: Scenario) -> dict[str, 
         elif msg.topic == "/airship/sim_diagnostics":
             last_sim_diag = msg
         elif msg.topic == "/clock":
-            c = store.deserialize_cdr(msg.data, msg.msgtype).clock
+            c = _des(store, msg).clock
             ns = int(c.sec) * 10**9 + int(c.nanosec)
             clock_monotonic = clock_monotonic and ns >= clock_ns
             clock_ns = max(clock_ns, ns)
     sim_counts: dict[str, int] = {}
+    sim_values: dict[str, str] = {}
     if last_sim_diag is not None:  # the simulator's counters as of its last tick
-        d = store.deserialize_cdr(last_sim_diag.data, last_sim_diag.msgtype)
+        d = _des(store, last_sim_diag)
         for st in d.status:
             for kv in st.values:
+                sim_values[kv.key] = kv.value
                 if kv.key in ("commands_clamped", "commands_ignored", "command_timeouts",
                               "stale_commands", "malformed_commands", "state_republished"):
                     sim_counts[kv.key] = int(kv.value)
+    if "actuator_limits_exceeded" in sim_values:
+        exceeded = int(sim_values["actuator_limits_exceeded"])
+    saturated: dict[str, float] | None = None
+    if all(f"saturated_time_{k}_s" in sim_values for k in SATURATED):
+        saturated = {k: float(sim_values[f"saturated_time_{k}_s"]) for k in SATURATED}
+    rate_limited = (float(sim_values["swivel_rate_limited_time_s"])
+                    if "swivel_rate_limited_time_s" in sim_values else None)
     custom = reader.metadata.get("custom_data") or {}
     td = touchdown or {}
     return {
@@ -137,8 +174,12 @@ def summarize_bag(bag: str | os.PathLike[str], scenario: Scenario) -> dict[str, 
         "touchdown_ground_speed_mps": td.get("ground_speed_mps"),
         "touchdown_pitch_deg": td.get("pitch_deg"),
         "landing_time_s": td.get("landing_time_s"),
+        "landing_time_planned_s": (planned if planned is not None
+                                   else float(scenario.landing.landing_time)),
         "loop_wall_time_s": td.get("wall_time_s"),
         "actuator_limits_exceeded": exceeded,
+        "saturated_time_s": saturated,
+        "swivel_rate_limited_time_s": rate_limited,
         "controller_cycle_ms_p50": _percentile(cycle_ms, 50.0),
         "controller_cycle_ms_p99": _percentile(cycle_ms, 99.0),
         "controller_cycle_ms_mean": sum(cycle_ms) / len(cycle_ms) if cycle_ms else math.nan,
@@ -170,6 +211,8 @@ def _stop(proc: subprocess.Popen[Any], timeout: float = 20.0) -> int:
 
 
 def _fmt(v: Any) -> str:
+    if isinstance(v, dict):
+        return ", ".join(f"{k} {_fmt(x)}" for k, x in v.items())
     return f"{v:.3f}" if isinstance(v, float) else str(v)
 
 
@@ -290,14 +333,15 @@ def main(argv: Sequence[str] | None = None) -> int:
                                       encoding="utf-8")
     keys = ("touchdown_sink_rate_mps", "touchdown_along_track_error_m",
             "touchdown_ground_speed_mps", "touchdown_pitch_deg", "landing_time_s",
-            "actuator_limits_exceeded", "controller_cycle_ms_p50", "controller_cycle_ms_p99",
+            "landing_time_planned_s", "actuator_limits_exceeded", "saturated_time_s",
+            "swivel_rate_limited_time_s", "controller_cycle_ms_p50", "controller_cycle_ms_p99",
             "sim_time_s", "wall_time_s", "realtime_factor", "messages_recorded",
             "messages_dropped")
     for k in keys:
         print(f"  {k:32s} {_fmt(summary[k])}")
     print(f"bag: {bag}\nsummary: {bag / 'summary.json'}")
-    for p in plots:
-        print(f"plot: {p}")
+    for plot in plots:
+        print(f"plot: {plot}")
     print(f"run_landing: {summary['message']}", file=sys.stderr if code else sys.stdout)
     return code
 

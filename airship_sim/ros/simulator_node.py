@@ -33,7 +33,14 @@ for the command, the timeout and the realtime ticks are handled in ``spin_hot``,
 timers, so a lock-step tick costs the integration and a few publishes.
 
 A command entry that is NaN is ignored (the previous value kept); one out of the scenario's
-actuator limits is clamped; both are reported in the diagnostics, never a crash. At touchdown
+actuator limits is clamped by the simulation (:meth:`airship_sim.simulation.AirshipSimulator.
+advance`, which counts each command received beyond the limits by more than
+:data:`airship_sim.simulation.LIMIT_TOL` before the clamp; a held command is not counted
+again); both are reported in the diagnostics, never a crash. The diagnostics carry the
+run's totals so far: ``actuator_limits_exceeded``, the time [s] each actuator spent at a
+limit ``saturated_time_<side_swivel|side_lever|rear_lever|elevator>_s`` and the side
+swivel's time at its rate limit ``swivel_rate_limited_time_s``
+(:class:`airship_sim.simulation.LimitDurations`). At touchdown
 (or at the scenario's max_time) the event is published and, with ``exit_on_touchdown``, the node
 exits 0. Before tick 0 it runs one tick of a throwaway simulator (:func:`warm_up`: the
 integrator's kernel is compiled then, not inside the timed run) and waits (at most
@@ -60,10 +67,11 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
+from airship_sim.control import Command
 from airship_sim.errors import ConfigError as SimConfigError
 from airship_sim.propulsion import fit_thrust_polynomial, polynomial
 from airship_sim.scenario import Scenario, default_scenario_path, load_scenario
-from airship_sim.simulation import IDX, AirshipSimulator, Command, SimStep
+from airship_sim.simulation import IDX, AirshipSimulator, SimStep
 
 from . import messages as m
 from .common import (
@@ -333,7 +341,8 @@ class SimulatorNode(Node):
                 self._next_tick += self._realtime_period
                 if self._next_tick < now - self._realtime_period:  # far behind: skip ahead
                     self._next_tick = now + self._realtime_period
-                self._advance(self._latest)
+                latest, self._latest = self._latest, None  # (none new: the last is held)
+                self._advance(latest)
             return
         due = self._t_republished + self._republish
         if self._command_timeout > 0 and self.tick > 0:
@@ -394,10 +403,15 @@ class SimulatorNode(Node):
 
     def _publish_diagnostics(self, step: SimStep) -> None:
         level = m.WARN if self._problems else m.OK
+        totals = self.sim.limit_durations
         values: dict[str, Any] = {"tick": self.tick, "t_s": step.t, "outcome": step.outcome,
                                   "integrator_steps": step.n_steps,
                                   "limits": ",".join(step.limits.names()),
-                                  "mode": self.mode, **self.counts}
+                                  "mode": self.mode, **self.counts,
+                                  "actuator_limits_exceeded": self.sim.limits_exceeded,
+                                  **{f"saturated_time_{k}_s": v
+                                     for k, v in totals.saturated().items()},
+                                  "swivel_rate_limited_time_s": totals.swivel_rate_limited}
         if self._problems:
             values["problems"] = "; ".join(self._problems)
         msg = "; ".join(self._problems) if self._problems else "ok"
@@ -422,6 +436,10 @@ class SimulatorNode(Node):
         self._advance(cmd)
 
     def _advance(self, cmd: m.ActuatorCommand | None) -> None:
+        """One tick with ``cmd`` (a command received: its non-finite entries replaced by the
+        last command's, the rest as the controller sent it, for the simulation to clamp and
+        count), or with the last command held (None)."""
+        applied = self.last_cmd
         if cmd is not None:
             safe, problems = m.sanitize_command(cmd, self.last_cmd, self.limits)
             if problems:
@@ -430,10 +448,13 @@ class SimulatorNode(Node):
                 if any("clamped" in s for s in problems):
                     self.counts["commands_clamped"] += 1
                 self._problems.extend(problems)
+            applied = m.ActuatorCommand(*(v if math.isfinite(v) else last for v, last in
+                                          zip(cmd.values(), self.last_cmd.values(),
+                                              strict=True)))
             self.last_cmd = safe
         t_next = (self.tick + 1) * self.period_ns * 1e-9
         try:
-            step = self.sim.advance(t_next, command_of(self.last_cmd))
+            step = self.sim.advance(t_next, command_of(applied))
         except (RuntimeError, ValueError) as exc:  # a numerical failure ends the run, reported
             self.get_logger().error(f"simulation failed at t = {self.t_ns * 1e-9:.3f} s: {exc}")
             self.pub_events.publish(m.event_to_string("sim_failure", self.t_ns * 1e-9,
