@@ -33,17 +33,18 @@ for the command, the timeout and the realtime ticks are handled in ``spin_hot``,
 timers, so a lock-step tick costs the integration and a few publishes.
 
 A command entry that is NaN is ignored (the previous value kept); one out of the scenario's
-actuator limits is clamped by the simulation (:meth:`airship_sim.simulation.AirshipSimulator.
-advance`, which counts each command received beyond the limits by more than
-:data:`airship_sim.simulation.LIMIT_TOL` before the clamp; a held command is not counted
-again); both are reported in the diagnostics, never a crash. The diagnostics carry the
-run's totals so far: ``actuator_limits_exceeded``, the time [s] each actuator spent at a
-limit ``saturated_time_<side_swivel|side_lever|rear_lever|elevator>_s`` and the side
-swivel's time at its rate limit ``swivel_rate_limited_time_s``
-(:class:`airship_sim.simulation.LimitDurations`). At touchdown
-(or at the scenario's max_time) the event is published and, with ``exit_on_touchdown``, the node
-exits 0. Before tick 0 it runs one tick of a throwaway simulator (:func:`warm_up`: the
-integrator's kernel is compiled then, not inside the timed run) and waits (at most
+actuator limits is clamped by the simulation, which counts each command received beyond the
+limits by more than :data:`airship_sim.simulation.LIMIT_TOL` (1e-9 rad or 1) before the
+clamp (a held command is not counted again); both are reported in the diagnostics, never a
+crash. The diagnostics carry the run's totals so far: ``actuator_limits_exceeded``, the
+time [s] each actuator spent at a limit ``saturated_time_<side_swivel|side_lever|rear_lever|
+elevator>_s`` and the side swivel's time at its rate limit ``swivel_rate_limited_time_s``
+(:class:`airship_sim.simulation.LimitDurations`).
+
+At touchdown (or at the scenario's max_time) the event is published and, with
+``exit_on_touchdown``, the node exits 0. Before tick 0 it runs one tick of a throwaway
+simulator (:func:`warm_up`: the integrator's kernel is compiled then, not inside the timed
+run) and waits (at most
 ``ready_timeout_s``) until every ``wait_for`` entry ``/topic:N`` has N subscribers, so a
 recorder and a controller see the whole run.
 """
