@@ -105,16 +105,29 @@ def test_replay_check_reproduces_the_recorded_commands(landing: Any) -> None:
 
 
 def test_reference_bag_replays() -> None:
+    """Every cycle of each reference bag (recorded on some other machine) within the
+    tolerance derived from the controller's own spread under last-bit perturbations."""
+    import re
+
+    from airship_sim.ros.simulator_node import resolve_scenario
+    from airship_sim.scenario import load_scenario
+
     ref = REPO / "bags" / "reference"
     bags = sorted(p.parent for p in ref.glob("*/metadata.yaml"))
     if not bags:
         pytest.skip("no reference bag in bags/reference/")
     for bag in bags:
         proc = subprocess.run([sys.executable, "-m", "airship_dt_control.ros.replay_check",
-                               str(bag), "--tolerance", "1e-9",
-                               "--max-cycles", "150"], env=_env(domain_id()),
-                              cwd=str(REPO), capture_output=True, text=True, timeout=600)
+                               str(bag)], env=_env(domain_id()),
+                              cwd=str(REPO), capture_output=True, text=True, timeout=900)
         assert proc.returncode == 0, proc.stdout + proc.stderr
+        # the whole landing: a cycle for every control tick up to the touchdown
+        summary = json.loads((bag / "summary.json").read_text())
+        rate = load_scenario(resolve_scenario(summary["scenario_file"])).control_rate_hz
+        found = re.search(r"(\d+) cycles, max", proc.stdout)
+        assert found, proc.stdout
+        compared = int(found.group(1))
+        assert compared >= int(summary["landing_time_s"] * rate), proc.stdout
 
 
 def test_sigint_mid_run_gives_clean_exits(tmp_path: Path) -> None:

@@ -195,18 +195,20 @@ def run_controller(cycles: Sequence[ReplayCycle], controller: str, scenario: Sce
 
 
 def _abs_diff(a: FloatArray, b: FloatArray) -> FloatArray:
-    """|a - b| entry by entry; infinite where either is not finite (unless both are equal)."""
+    """|a - b| entry by entry; where either is not finite, 0 when both are the same value
+    (both NaN, or the same infinity) and infinite otherwise."""
     with np.errstate(invalid="ignore"):
         d = np.abs(a - b)
     bad = ~(np.isfinite(a) & np.isfinite(b))
-    d[bad] = np.where(a[bad] == b[bad], 0.0, math.inf)
+    same = (a[bad] == b[bad]) | (np.isnan(a[bad]) & np.isnan(b[bad]))
+    d[bad] = np.where(same, 0.0, math.inf)
     return d
 
 
 def max_change(nominal: FloatArray, perturbed: Sequence[FloatArray]) -> FloatArray:
     """The largest |perturbed - nominal| of each column (command entry) over the runs of
     ``perturbed`` and the rows (cycles); infinite where a run is not finite and the nominal
-    is, or the reverse."""
+    is, or the reverse (see :func:`_abs_diff`)."""
     nominal = np.asarray(nominal, dtype=float)
     change = np.zeros(nominal.shape[1])
     for p in perturbed:
