@@ -86,14 +86,15 @@ campaign-table: $(STAMP)
 
 # The reference bag of the replay check: the short landing through the ROS stack with the DT
 # controller (run_landing's process logs left out), then replay_check over every cycle.
+REFERENCE_DIR ?= bags/reference
 REFERENCE_BAG ?= short_dt
 reference-bag: $(STAMP)
-	rm -rf bags/reference/$(REFERENCE_BAG) bags/reference/.$(REFERENCE_BAG).logs
+	rm -rf $(REFERENCE_DIR)/$(REFERENCE_BAG) $(REFERENCE_DIR)/.$(REFERENCE_BAG).logs
 	$(VENV)/bin/run_landing --scenario scenarios/short_landing.yaml --controller dt \
-		--output-dir bags/reference --run-name $(REFERENCE_BAG) \
-		|| test -f bags/reference/$(REFERENCE_BAG)/metadata.yaml
-	rm -rf bags/reference/.$(REFERENCE_BAG).logs
-	$(VENV)/bin/replay_check bags/reference/$(REFERENCE_BAG)
+		--output-dir $(REFERENCE_DIR) --run-name $(REFERENCE_BAG) \
+		|| test -f $(REFERENCE_DIR)/$(REFERENCE_BAG)/metadata.yaml
+	rm -rf $(REFERENCE_DIR)/.$(REFERENCE_BAG).logs
+	$(VENV)/bin/replay_check $(REFERENCE_DIR)/$(REFERENCE_BAG)
 
 clean:
 	rm -rf $(VENV) build *.egg-info .mypy_cache .ruff_cache .pytest_cache

@@ -173,6 +173,7 @@ def test_a_switch_within_rounding_is_ill_conditioned(scenario: Scenario) -> None
     out = rc.compare(_recorded(cycles, rec), "test_replay_check:switch", scenario)
     assert not out["ok"]
     assert out["ill_conditioned"] == ["lever_side_cmd"]
+    assert 0.0 <= out["ill_conditioned_from"]["lever_side_cmd"] < 1.0   # at once
 
 
 def test_states_without_a_recorded_command_are_run_but_not_compared(

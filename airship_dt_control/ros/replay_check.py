@@ -245,7 +245,9 @@ def compare(cycles: Sequence[ReplayCycle], controller: str, scenario: Scenario, 
     entry (``tolerance_by_entry``), the perturbed runs' largest change per entry
     (``sensitivity_by_entry``, empty for a fixed tolerance), the time [s] of each entry's
     worst cycle (``worst_time_by_entry``), ``ill_conditioned`` (entries whose derived
-    tolerance exceeds ``max_tolerance``) and ``ok``."""
+    tolerance exceeds ``max_tolerance``) with ``ill_conditioned_from`` (the time [s] of the
+    first cycle at which a perturbed run moved the entry by more than max_tolerance /
+    safety_factor) and ``ok``."""
     nominal = run_controller(cycles, controller, scenario)
     have = np.array([c.recorded is not None for c in cycles], dtype=bool)
     rec = np.array([list(c.recorded.values()) if c.recorded is not None
@@ -254,6 +256,7 @@ def compare(cycles: Sequence[ReplayCycle], controller: str, scenario: Scenario, 
     diff = _abs_diff(nominal[have], rec[have])
     names = list(m.COMMAND_NAMES)
     sensitivity: dict[str, float] = {}
+    parted: dict[str, float] = {}
     if tolerance is None:
         runs = [run_controller(cycles, controller, scenario, r, seed + k)
                 for k, r in enumerate(perturbation_sizes(perturbation, perturbations))]
@@ -261,6 +264,14 @@ def compare(cycles: Sequence[ReplayCycle], controller: str, scenario: Scenario, 
         change = max_change(nominal[have], [r[have] for r in runs])
         sensitivity = {n: float(v) for n, v in zip(names, change, strict=True)}
         ill = [n for n, v in zip(names, tol, strict=True) if v > max_tolerance]
+        # the first cycle at which a perturbed run moves each ill-conditioned entry beyond
+        # max_tolerance / safety_factor (where the landings part)
+        per_cycle = np.max([_abs_diff(r, nominal) for r in runs], axis=0)
+        t_all = np.array([c.ns * 1e-9 for c in cycles])
+        for j, n in enumerate(names):
+            if n in ill:
+                over = np.nonzero(per_cycle[:, j] > max_tolerance / safety_factor)[0]
+                parted[n] = float(t_all[over[0]]) if over.size else math.nan
     else:
         tol = np.full(len(names), float(tolerance))
         ill = []
@@ -275,7 +286,8 @@ def compare(cycles: Sequence[ReplayCycle], controller: str, scenario: Scenario, 
             "max_abs_diff_by_entry": {n: float(v) for n, v in zip(names, max_by, strict=True)},
             "tolerance_by_entry": {n: float(v) for n, v in zip(names, tol, strict=True)},
             "sensitivity_by_entry": sensitivity, "worst_time_by_entry": worst,
-            "derived": tolerance is None, "ill_conditioned": ill, "ok": ok}
+            "derived": tolerance is None, "ill_conditioned": ill,
+            "ill_conditioned_from": parted, "ok": ok}
 
 
 def replay(bag: str | Path, controller: str, scenario: Scenario,
@@ -370,9 +382,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"  {k:16s} max |diff| {v:.3e} {'<=' if v <= tol else '> '} tolerance "
               f"{tol:.3e} at t = {result['worst_time_by_entry'][k]:.2f} s{extra}")
     if result["ill_conditioned"]:
-        print(f"replay_check: ill-conditioned: a relative perturbation of "
-              f"{a.perturbation:g} moves {', '.join(result['ill_conditioned'])} beyond "
-              f"--max-tolerance {a.max_tolerance:g}: the replay cannot tell a reproduction "
+        where = ", ".join(f"{k} from t = {v:.2f} s"
+                          for k, v in result["ill_conditioned_from"].items())
+        print(f"replay_check: ill-conditioned: a relative perturbation of at most "
+              f"{a.perturbation:g} moves {where} by more than "
+              f"{a.max_tolerance / a.safety_factor:g} (--max-tolerance / F): last-bit "
+              f"differences change the landing, and the replay cannot tell a reproduction "
               f"from a change")
     ok = result["ok"]
     worst = max(result["max_abs_diff_by_entry"].items(), key=lambda kv: kv[1])[0]
