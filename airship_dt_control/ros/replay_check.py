@@ -18,7 +18,9 @@ recording machine and the replaying one is the controller's arithmetic: glibc's 
 FMA/AVX variants of exp, sin, pow, ... per CPU (last-bit differences), OpenBLAS picks
 CPU-specific kernels for np.linalg and matmul (other summation orders), NumPy dispatches
 its own SIMD loops per CPU, and numba compiles the DT kernels for the host CPU (its cache is
-keyed by CPU name and features; no fastmath, so no contraction, but the libm calls remain).
+keyed by CPU name and features: other vector widths, and other roundings wherever the
+compiler may contract a multiply-add; the engine writes its derivative recurrences' fma
+out, which rounds once on every CPU, but the libm calls remain).
 These are differences of a few units in the last place inside the controller, amplified
 by its own conditioning (Newton/KKT solves, the warm start carried from cycle to cycle).
 So the tolerance is derived from the controller itself: the replay is run again
