@@ -44,13 +44,13 @@ from airship_sim.scenario import Scenario, load_scenario, scenario_dir
 from airship_sim.simulation import SimulationResult, simulate
 
 from .synthesis import DTLandingController, SynthesisConfig
-from .synthesis.problem import ProgramLayout
+from .synthesis.config import ProgramConfig
 
 __all__ = ["THRUST_VECTOR_ONLY", "Variant", "main", "synthesised_variants"]
 
 #: mu_AUT: the thrust vector's programs only (side swivel and lever, rear lever;
-#: the elevator fixed at 0)
-THRUST_VECTOR_ONLY = ProgramLayout(degrees=(2, 2, -1, 1))
+#: the elevator held at 0)
+THRUST_VECTOR_ONLY = ProgramConfig(elevator_free=False)
 FIGURE_NAME = "landing_variants_altitude_distance.png"
 SUMMARY_NAME = "landing_variants.json"
 
@@ -79,7 +79,7 @@ def synthesised_variants(scenario: Scenario) -> list[Variant]:
     """mu_AUT (thrust vector only) and the full synthesis on ``scenario``."""
     out = []
     for label, config in (("mu_AUT (DT synthesis of the thrust vector, elevator fixed)",
-                           SynthesisConfig(layout=THRUST_VECTOR_ONLY)),
+                           SynthesisConfig(program=THRUST_VECTOR_ONLY)),
                           ("DT synthesis: thrust vector, elevator and rear engine",
                            SynthesisConfig())):
         res = simulate(scenario, DTLandingController(scenario, config))

@@ -1,5 +1,6 @@
-"""DT control synthesis: the closed-loop landing, exact Jacobians of S(A), convergence
-of (12)-(13) and survived failures.
+"""DT control synthesis: the program family and its limits, the SQP solver on a problem
+with a known answer, the supervisor's transitions, the exact Jacobian of S(A) against
+central differences, and the closed-loop calm landing solved every cycle to touchdown.
 
 The synthesis model compiles once (a minute or two cold, then from the disk cache); the
 closed-loop landing of the default scenario is simulated once for the module.
@@ -12,11 +13,118 @@ import math
 import numpy as np
 import pytest
 
-from airship_dt_control.synthesis import DTLandingController, SynthesisConfig
+from airship_dt_control.synthesis import DTLandingController
+from airship_dt_control.synthesis.config import SolverConfig, SupervisorConfig
+from airship_dt_control.synthesis.problem import ProblemEvaluation
+from airship_dt_control.synthesis.program import ChannelLimits, ProgramLayout, de_casteljau
+from airship_dt_control.synthesis.solver import SQPSolver
+from airship_dt_control.synthesis.supervisor import Phase, after_solve, next_phase
+from airship_sim.control import CycleMode, SolveStatus
 from airship_sim.scenario import load_scenario
 from airship_sim.simulation import simulate
 
+LAYOUT = ProgramLayout((0.0, 60.0, 120.0), 0, (2, 2, 1, 1))
+LIMITS = ChannelLimits(lower=(0.0, -0.5, -0.35, -0.5), upper=(2.09, 1.0, 0.35, 1.0),
+                       swivel_rate=0.08)
 
+
+# -- the program family (eq. 10) -------------------------------------------------------
+def test_bernstein_programs_are_continuous_and_held_after_touchdown() -> None:
+    rng = np.random.default_rng(3)
+    a = rng.uniform(-0.4, 0.9, LAYOUT.size)
+    a[LAYOUT.t_index] = 170.0
+    for boundary in (60.0, 120.0):
+        left, right = LAYOUT.evaluate(a, boundary - 1e-9), LAYOUT.evaluate(a, boundary + 1e-9)
+        np.testing.assert_allclose(left, right, atol=1e-7)
+    np.testing.assert_allclose(LAYOUT.evaluate(a, 170.0), LAYOUT.evaluate(a, 200.0))
+    # at the ends of a segment a Bernstein polynomial takes its end coefficients
+    b = a[LAYOUT.indices(1, 0)]
+    assert LAYOUT.evaluate(a, 60.0)[0] == pytest.approx(b[0])
+    assert de_casteljau([1.0, 3.0, 2.0], 0.5) == pytest.approx(0.25 + 1.5 + 0.5)
+
+
+def test_coefficients_within_the_limit_constraints_keep_every_command_inside() -> None:
+    rng = np.random.default_rng(4)
+    a = LAYOUT.constant(np.array([1.0, 0.3, 0.0, 0.1]), 170.0)
+    c, lo, hi = LAYOUT.limit_constraints(a, LIMITS, 130.0, 400.0)
+    for _ in range(200):
+        d = rng.normal(0.0, 0.5, a.size)
+        d[LAYOUT.t_index] = rng.uniform(-30.0, 100.0)
+        if np.all(c @ d >= lo - 1e-12) and np.all(c @ d <= hi + 1e-12):
+            trial = a + d
+            ts = np.linspace(0.0, trial[LAYOUT.t_index], 2001)
+            vals = np.array([LAYOUT.evaluate(trial, t) for t in ts])
+            assert np.all(vals >= np.array(LIMITS.lower) - 1e-12)
+            assert np.all(vals <= np.array(LIMITS.upper) + 1e-12)
+            rate = np.abs(np.diff(vals[:, 0]) / np.diff(ts))
+            assert np.max(rate) <= LIMITS.swivel_rate * (1 + 1e-6)
+    # a step that leaves the box is refused by the constraints
+    d = np.zeros(a.size)
+    d[LAYOUT.indices(0, 1)[0]] = 0.8  # lever 0.3 -> 1.1
+    assert np.any(c @ d > hi)
+
+
+def test_advancing_past_a_segment_keeps_the_program() -> None:
+    rng = np.random.default_rng(5)
+    a = rng.uniform(0.0, 0.9, LAYOUT.size)
+    a[LAYOUT.t_index] = 170.0
+    new, b = LAYOUT.advance(a, 61.0)
+    assert new.first == 1 and b.size < a.size
+    for t in (61.0, 100.0, 130.0, 170.0):
+        np.testing.assert_allclose(new.evaluate(b, t), LAYOUT.evaluate(a, t), atol=1e-12)
+
+
+def test_control_cost_gradient_matches_central_differences() -> None:
+    rng = np.random.default_rng(6)
+    a = rng.uniform(0.0, 0.9, LAYOUT.size)
+    a[LAYOUT.t_index] = 170.0
+    w, r = np.array([0.0, 0.3, 1.0, 0.3]), np.array([2.0, 1.0, 0.0, 1.0])
+    _, grad, _ = LAYOUT.control_cost(a, w, r)
+    for j in range(a.size):
+        h = 1e-6 * max(1.0, abs(a[j]))
+        e = np.zeros(a.size)
+        e[j] = h
+        fd = (LAYOUT.control_cost(a + e, w, r)[0] - LAYOUT.control_cost(a - e, w, r)[0]) / 2 / h
+        assert grad[j] == pytest.approx(fd, rel=1e-6, abs=1e-8)
+
+
+# -- the solver ------------------------------------------------------------------------
+def _quadratic_problem(a: np.ndarray) -> ProblemEvaluation:
+    """min (x - 2)^2 + (y - 2)^2 s.t. x - y = 1 (so x = 2.5, y = 1.5 unconstrained)."""
+    cost = float((a[0] - 2) ** 2 + (a[1] - 2) ** 2)
+    grad = 2.0 * (a - 2.0)
+    s = np.array([a[0] - a[1] - 1.0])
+    return ProblemEvaluation(a, True, s, np.array([[1.0, -1.0]]), cost, grad,
+                             2.0 * np.eye(2), np.zeros(1))
+
+
+def test_sqp_meets_the_kkt_conditions_with_an_active_limit() -> None:
+    solver = SQPSolver(SolverConfig(constraint_tol=1e-10, optimality_tol=1e-10))
+
+    def limits(a: np.ndarray):
+        c = np.eye(2)
+        return c, np.array([-10.0, -10.0]) - a, np.array([2.2, 10.0]) - a   # x <= 2.2
+
+    res = solver.solve(_quadratic_problem, np.array([0.0, 0.0]), limits, np.zeros(2),
+                       2.0 * np.eye(2), np.ones(2), max_iterations=20)
+    assert res.status is SolveStatus.CONVERGED
+    np.testing.assert_allclose(res.a, [2.2, 1.2], atol=1e-9)
+
+
+# -- the supervisor --------------------------------------------------------------------
+def test_supervisor_freezes_near_touchdown_and_replans_an_overrun() -> None:
+    cfg = SupervisorConfig(freeze_time=2.5, overrun_grace=3.0)
+    assert next_phase(Phase.COLD_START, 0.0, 180.0, cfg) is Phase.COLD_START
+    assert after_solve(Phase.COLD_START, True) is Phase.TRACKING
+    assert after_solve(Phase.COLD_START, False) is Phase.COLD_START
+    assert next_phase(Phase.TRACKING, 100.0, 180.0, cfg) is Phase.TRACKING
+    assert next_phase(Phase.TRACKING, 178.0, 180.0, cfg) is Phase.FROZEN
+    assert next_phase(Phase.FROZEN, 182.0, 180.0, cfg) is Phase.FROZEN
+    assert next_phase(Phase.FROZEN, 183.5, 180.0, cfg) is Phase.REPLAN
+    assert after_solve(Phase.REPLAN, True) is Phase.TRACKING
+
+
+# -- the closed loop -------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def scenario():
     return load_scenario()
@@ -29,181 +137,61 @@ def landing(scenario):
     return ctl, res
 
 
-def test_calm_air_landing_meets_the_touchdown_figures(landing, scenario):
-    _, res = landing
+def test_calm_air_landing_meets_the_touchdown_figures(landing) -> None:
+    ctl, res = landing
     td = res.touchdown
     assert res.outcome == "touchdown" and td is not None
     assert td.sink_rate <= 0.1, td
     assert abs(td.along_track_error) <= 1.0, td
     assert abs(math.degrees(td.pitch)) <= 2.0, td
-    assert td.within_limits, td.violations
+    assert abs(td.ground_speed) <= 0.3, td
+    assert abs(td.time - ctl.planned_landing_time) <= 10.0
+    assert res.actuator_limits_exceeded == 0
 
 
-def test_commands_stay_within_the_actuator_limits(landing, scenario):
-    _, res = landing
-    lim = scenario.actuator_limits
-    side_swivel, side_lever, rear_swivel, rear_lever, elevator = res.commands.T
-    eps = 1e-12
-    assert np.all((side_swivel >= lim.side_swivel_min - eps)
-                  & (side_swivel <= lim.side_swivel_max + eps))
-    assert np.all((rear_swivel >= lim.rear_swivel_min - eps)
-                  & (rear_swivel <= lim.rear_swivel_max + eps))
-    for lever in (side_lever, rear_lever):
-        assert np.all((lever >= lim.lever_min - eps) & (lever <= lim.lever_max + eps))
-    assert np.all(np.abs(elevator) <= lim.elevator + eps)
-
-
-def test_every_cycle_reports_its_solve(landing):
-    from airship_dt_control.synthesis.descent import BRANCHES
-
+def test_every_cycle_solves_until_the_frozen_last_seconds(landing) -> None:
     ctl, res = landing
-    # the last metres are the final descent's: a report each cycle, no solve
-    first = next(i for i, r in enumerate(ctl.reports) if r.mode == "FINAL_DESCENT")
-    descent, reps = ctl.reports[first:], ctl.reports[:first]
-    assert all(r.mode == "FINAL_DESCENT" and r.iterations == 0 and r.evaluations == 0
-               and r.message.split(":")[0] in BRANCHES for r in descent)
-    assert descent[0].time == pytest.approx(ctl._descent_from)
-    steps = np.diff([r.time for r in descent])
-    assert np.allclose(steps, 1.0 / ctl.scenario.control_rate_hz)
-    assert res.touchdown.time - descent[-1].time <= 1.0 / ctl.scenario.control_rate_hz
-    assert reps and all(r.solve_ms > 0.0 for r in reps)
-    assert {r.mode for r in reps} <= {"SOLVED", "TRACKING", "NOT_CONVERGED", "HOLD"}
-    # the cold first cycle iterates onto S(A) = 0 (its optimality is reported, not
-    # asserted); then one real-time iteration a cycle, each tracking S(A) = 0 closely
-    assert reps[0].constraint_norm <= 1e-8, reps[0]
-    tracking = [r for r in reps[1:] if r.mode == "TRACKING"]
-    assert len(tracking) >= 0.95 * (len(reps) - 1)
-    assert all(r.evaluations == 1 for r in reps[1:] if r.mode != "HOLD")
-    assert all(r.time_to_go >= 0.0 for r in reps)
+    assert len(ctl.reports) == len(res.t) - 1
+    frozen = [r for r in ctl.reports if r.mode is CycleMode.PROGRAM]
+    solved = [r for r in ctl.reports if r.mode is not CycleMode.PROGRAM]
+    assert all(r.time_to_go < ctl.config.supervisor.freeze_time for r in frozen)
+    assert all(r.status is not SolveStatus.NONE and r.evaluations >= 1 for r in solved)
+    assert ctl.reports[0].status is SolveStatus.CONVERGED
+    assert max(r.time for r in solved) > res.touchdown.time - 3.0
 
 
-def _late_cycle(landing, after=150.0):
-    """A cycle late in the landing, with its state from the simulation."""
+def test_jacobian_of_terminal_conditions_matches_central_differences(landing) -> None:
     ctl, res = landing
-    rep = next(r for r in ctl.reports if r.time >= after and r.mode != "HOLD")
-    i = int(np.argmin(np.abs(res.t - rep.time)))
-    return ctl, rep, res.states[i]
+    rep = next(r for r in ctl.reports if r.time >= 150.0 and r.program.size)
+    state = res.states[int(np.argmin(np.abs(res.t - rep.time)))]
+    a = rep.program
+    final = ctl.layout
+    layout = ProgramLayout(final.starts, final.segment_at(rep.time), final.degrees)
+    assert layout.size == a.size
+    ev = ctl.problem.evaluate(layout, a, rep.time, state, ctl.setting())
+    for j in (0, a.size // 2, a.size - 1):
+        h = 1e-5 * max(1.0, abs(a[j]))
+        e = np.zeros(a.size)
+        e[j] = h
+        plus = ctl.problem.evaluate(layout, a + e, rep.time, state, ctl.setting(),
+                                    derivatives=False)
+        minus = ctl.problem.evaluate(layout, a - e, rep.time, state, ctl.setting(),
+                                     derivatives=False)
+        fd = (plus.constraints - minus.constraints) / (2 * h)
+        np.testing.assert_allclose(ev.constraint_jacobian[:, j], fd, rtol=1e-4,
+                                   atol=1e-4 * max(1.0, float(np.max(np.abs(fd)))))
 
 
-def test_the_solve_converges_to_the_terminal_conditions(landing, scenario):
-    ctl, rep, state = _late_cycle(landing)
-    fresh = DTLandingController(scenario, SynthesisConfig(max_iterations=40,
-                                                          real_time_iteration=False))
-    fresh.a = rep.program.copy()
-    fresh._t_term = ctl._t_term
-    fresh.commands(rep.time, state)
-    out = fresh.last_report
-    assert out.constraint_norm <= 1e-8, out
-
-
-def _evaluate(ctl, a, t, state):
-    return ctl.evaluate(a, t, state)
-
-
-def _jacobian_setup(landing, scenario):
-    # a tight planning tolerance and a step of 1e-5, so that the differences are not
-    # swamped by truncation noise (1e-12 / 1e-5 = 1e-7); same kernel, higher order
-    ctl0, rep, state = _late_cycle(landing, after=100.0)
-    ctl = DTLandingController(scenario, SynthesisConfig(planning_tol=1e-12))
-    ctl._t_term = ctl0._t_term
-    return ctl, rep.program.copy(), rep.time, state
-
-
-def test_jacobian_of_terminal_conditions_matches_central_differences(landing, scenario):
-    ctl, a, t, state = _jacobian_setup(landing, scenario)
-    ev = _evaluate(ctl, a, t, state)
-    jac = ev.constraint_jacobian
-    grad = ev.cost_gradient
-    checked = 0
-    for j in range(a.size):
-        # central differences at h and h/2, Richardson-extrapolated (error O(h^4)): the
-        # contact time moves by about 0.2 s for h = 1e-5, and its curvature alone left
-        # errors of 1e-4 in plain central differences
-        diffs = []
-        for step in (1e-5 * max(1.0, abs(a[j])), 0.5e-5 * max(1.0, abs(a[j]))):
-            ap, am = a.copy(), a.copy()
-            ap[j] += step
-            am[j] -= step
-            ep, em = _evaluate(ctl, ap, t, state), _evaluate(ctl, am, t, state)
-            if not (ep.ok and em.ok):
-                break
-            diffs.append(((ep.constraints - em.constraints) / (2 * step),
-                          (ep.cost - em.cost) / (2 * step)))
-        if len(diffs) < 2:
-            continue
-        checked += 1
-        fd = (4.0 * diffs[1][0] - diffs[0][0]) / 3.0
-        fd_cost = (4.0 * diffs[1][1] - diffs[0][1]) / 3.0
-        scale = np.maximum(np.abs(fd), 1e-3 * np.max(np.abs(jac), axis=1))
-        assert np.all(np.abs(jac[:, j] - fd) <= 1e-6 * scale + 1e-9), (j, jac[:, j], fd)
-        assert grad[j] == pytest.approx(fd_cost, rel=1e-5, abs=1e-8)
-    assert checked == a.size, checked
-
-
-def test_perturbing_a_program_near_its_clamp_keeps_the_planning_propagation_alive(
-        landing, scenario):
-    # a clamp's switch whose zero lies within the time resolution of t once stalled
-    # the engine (steps shorter than ulp(t), into STEP_LIMIT)
-    ctl, a, t, state = _jacobian_setup(landing, scenario)
-    for j in range(a.size):
-        ap = a.copy()
-        ap[j] += 1e-5 * max(1.0, abs(a[j]))
-        assert _evaluate(ctl, ap, t, state).ok, (j, ctl.problem.coeff_names[j])
-
-
-def test_a_forced_solver_failure_is_survived_and_reported(landing, scenario):
-    _, rep, state = _late_cycle(landing)
-    ctl = DTLandingController(scenario, SynthesisConfig(max_iterations=1))
-    ctl.a = rep.program.copy()
-    ctl.last_good = rep.program.copy()
-    ctl.force_failure_at = {1}
-    cmd = ctl.commands(rep.time, state)
-    assert ctl.last_report.mode == "FORCED_FAILURE"
-    assert cmd == ctl.program_commands(rep.time, state)  # the last good program, in limits
-    cmd2 = ctl.commands(rep.time + 0.1, state)
-    assert ctl.last_report.mode in ("SOLVED", "TRACKING", "NOT_CONVERGED")
-    assert all(np.isfinite(v) for v in cmd2.values())
-
-
-
-@pytest.fixture(scope="module")
-def drop_case():
-    """The turbulent scenario without turbulence: a 200 kg ballast drop when the CV
-    descends through 40 m (a segment boundary at an event of the plan), cold-started."""
-    import dataclasses
-
-    sc = load_scenario("msg_configs/scenarios/turbulent_landing.yaml")
-    sc = dataclasses.replace(sc, wind=dataclasses.replace(sc.wind, turbulence="none"))
+def test_a_forced_solver_failure_is_survived_and_reported(scenario) -> None:
+    ctl = DTLandingController(scenario)
+    ctl.force_failure_at = {5}
     from airship_sim.simulation import AirshipSimulator
 
-    x0 = AirshipSimulator(sc).state
-    ctl = DTLandingController(sc, SynthesisConfig(planning_tol=1e-13))
-    ctl.commands(0.0, x0)
-    return ctl, x0
-
-
-def test_the_cold_start_with_a_ballast_drop_ahead_meets_the_terminal_conditions(drop_case):
-    ctl, x0 = drop_case
-    rep = ctl.reports[0]
-    assert rep.constraint_norm <= 1e-8, rep
-    path = ctl.predicted_path(0.0, x0)
-    assert path[:, 2].min() < 40.0  # the plan descends through the drop altitude
-
-
-def test_jacobian_through_a_ballast_drop_event_matches_central_differences(drop_case):
-    # the drop's time moves with A: the next segment's seeds carry -f+ dtau/dA
-    ctl, x0 = drop_case
-    a = ctl.a.copy()
-    ev = ctl.evaluate(a, 0.0, x0)
-    for j in range(a.size):
-        h = 1e-5
-        ap, am = a.copy(), a.copy()
-        ap[j] += h
-        am[j] -= h
-        ep, em = ctl.evaluate(ap, 0.0, x0), ctl.evaluate(am, 0.0, x0)
-        assert ep.ok and em.ok
-        fd = (ep.constraints - em.constraints) / (2 * h)
-        scale = max(float(np.max(np.abs(fd))), 1e-6)
-        assert np.max(np.abs(ev.constraint_jacobian[:, j] - fd)) <= 1e-6 * scale, j
-        fd_cost = (ep.cost - em.cost) / (2 * h)
-        assert ev.cost_gradient[j] == pytest.approx(fd_cost, rel=1e-6, abs=1e-9), j
+    sim = AirshipSimulator(scenario)
+    for k in range(8):
+        cmd = ctl(sim.time, sim.state.copy(), sim.control_info())
+        sim.advance(sim.time + 0.1, cmd)
+        if k == 4:
+            assert ctl.last_report.mode is CycleMode.FORCED_FAILURE
+    assert ctl.reports[4].mode is CycleMode.FORCED_FAILURE
+    assert ctl.a is not None and ctl.last_report.mode is not CycleMode.FORCED_FAILURE

@@ -19,13 +19,14 @@ def test_the_deployed_file_equals_the_documented_defaults() -> None:
 
 
 @pytest.mark.parametrize(("old", "new", "key"), [
-    ("planning_tol: {value: 1.0e-9,", "planning_tol: {value: -1,", "planning_tol"),
-    ("terminal_floor: {value: 12, unit: s,", "terminal_floor: {value: 12, unit: m,",
-     "terminal_floor"),
-    ("line_search_trials: 6", "line_search_trials: 2.5", "line_search_trials"),
-    ("rti_anchor: true", "rti_anchor: yes please", "rti_anchor"),
-    ("  sink: {value: 1.0,", "  sink: {value: -1.0,", "weights.sink"),
-    ("level_pitch: true", "level_pitch: true\nlevel_pitchh: true", "level_pitchh"),
+    ("planning_tol: {value: 1.0e-9,", "planning_tol: {value: -1,", "solver.planning_tol"),
+    ("freeze_time: {value: 2.5, unit: s,", "freeze_time: {value: 2.5, unit: m,",
+     "supervisor.freeze_time"),
+    ("line_search_trials: 8", "line_search_trials: 2.5", "solver.line_search_trials"),
+    ("elevator_free: true", "elevator_free: yes please", "program.elevator_free"),
+    ("  sink: {value: 0.1,", "  sink: {value: -1.0,", "cost.sink"),
+    ("  max_evaluations: 3", "  max_evaluations: 3\n  max_evaluationz: 3",
+     "solver.max_evaluationz"),
 ])
 def test_a_mistake_names_the_file_and_the_key(tmp_path: Path, old: str, new: str,
                                                key: str) -> None:
@@ -41,11 +42,10 @@ def test_a_mistake_names_the_file_and_the_key(tmp_path: Path, old: str, new: str
 def test_a_config_error_crosses_a_process_pool_intact(tmp_path: Path) -> None:
     # the campaign runs its landings in worker processes: an error raised there is pickled
     bad = tmp_path / "synthesis.yaml"
-    bad.write_text(FILE.read_text().replace("final_descent_commit_height:",
-                                            "final_descent_commit_heigth:"))
+    bad.write_text(FILE.read_text().replace("freeze_time:", "freeze_tme:"))
     with pytest.raises(ConfigError) as err:
         load_synthesis_config(bad)
     back = pickle.loads(pickle.dumps(err.value))
     assert type(back) is ConfigError and str(back) == str(err.value)
     assert (back.file, back.key) == (err.value.file, err.value.key)
-    assert "final_descent_commit_heigth" in str(back)
+    assert "freeze_tme" in str(back)

@@ -1,14 +1,17 @@
-"""DT control synthesis: program control (eq. 10), terminal equations S(A) = 0 (eq. 12),
-the cost I(A) (eq. 6) in spectral form (eq. 3), optimality dI/dA = 0 (eq. 13), the
-solver and the closed-loop landing law (closure of program control); and the
-conventional baseline it is compared with."""
+"""DT control synthesis: program control on segments (eq. 10, :mod:`.program`), the
+terminal conditions S(A) = 0 (eq. 12) and the cost I(A) (eq. 6) with their exact
+derivatives (:mod:`.problem`), the SQP solver of (12)-(13) (:mod:`.solver`), the phases
+of the closed loop (:mod:`.supervisor`) and the controller that composes them, the
+closure of program control (:mod:`.controller`); the settings (:mod:`.config`); and the
+conventional baseline it is compared with (:mod:`.baseline`)."""
 
 from .baseline import BaselineConfig, BaselineController, load_baseline_config
-from .controller import CycleReport, DTLandingController, SynthesisConfig, load_synthesis_config
+from .config import SynthesisConfig, load_synthesis_config
+from .controller import DTLandingController
 from .factory import KINDS, make_controller
-from .problem import LandingProblem, ProgramLayout, SynthesisWeights
+from .problem import LandingProblem
+from .program import ProgramLayout
 
-__all__ = ["KINDS", "BaselineConfig", "BaselineController", "CycleReport",
-           "DTLandingController", "LandingProblem", "ProgramLayout", "SynthesisConfig",
-           "SynthesisWeights", "load_baseline_config", "load_synthesis_config",
-           "make_controller"]
+__all__ = ["KINDS", "BaselineConfig", "BaselineController", "DTLandingController",
+           "LandingProblem", "ProgramLayout", "SynthesisConfig", "load_baseline_config",
+           "load_synthesis_config", "make_controller"]

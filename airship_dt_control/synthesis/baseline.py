@@ -47,13 +47,12 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from airship_dt_control import modes
 from airship_sim.atmosphere import STANDARD_GRAVITY, isa_density
 from airship_sim.config import load_dataclass, quantity
+from airship_sim.control import Command, ControlInfo, CycleMode
 from airship_sim.dynamics import STATE_NAMES
 from airship_sim.propulsion import fit_thrust_polynomial, polynomial
 from airship_sim.scenario import Scenario
-from airship_sim.simulation import Command, ControlInfo
 from airship_sim.vehicle import MassProperties, added_masses
 
 __all__ = [
@@ -302,8 +301,8 @@ class ReferencePath:
         """``APPROACH`` (both quintics), ``HOVER`` (over the target, altitude quintic) or
         ``FINAL_DESCENT``."""
         if t >= self.t_final:
-            return modes.FINAL_DESCENT
-        return modes.HOVER if t >= self.t_along else modes.APPROACH
+            return CycleMode.FINAL_DESCENT
+        return CycleMode.HOVER if t >= self.t_along else CycleMode.APPROACH
 
 
 # --- the controller -----------------------------------------------------------------------
@@ -395,6 +394,15 @@ class BaselineController:
         self.last_report: BaselineReport | None = None
         self.reference: ReferencePath | None = None
         self._s = _LoopState()
+
+    @property
+    def planned_landing_time(self) -> float:
+        """The scenario's landing time T [s] (the baseline has no plan of its own)."""
+        return float(self.scenario.landing.landing_time)
+
+    def predicted_path(self, t: float, state: FloatArray) -> FloatArray:
+        """No predicted path: an empty (0, 3) array."""
+        return np.zeros((0, 3))
 
     def reset(self) -> None:
         """Forget the reference path, integrators and reports (a new run)."""
