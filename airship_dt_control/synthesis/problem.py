@@ -356,7 +356,8 @@ class LandingProblem:
                 rows.extend((tg, g[ix], -g[iz]) for tg, g in
                             zip(grid[done], res.grid_states[done], strict=True))
                 x, t_now = res.state, res.time
-                if res.outcome is dt.Outcome.TERMINAL_EVENT and pending is not None:
+                if res.outcome is dt.Outcome.TERMINAL_EVENT and pending is not None \
+                        and setting.params_after is not None:
                     pending, params = None, setting.params_after
                 elif res.outcome is not dt.Outcome.TIME_LIMIT:
                     return np.array(rows)

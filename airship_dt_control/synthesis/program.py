@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -45,7 +45,7 @@ def de_casteljau(coeffs: list, tau):  # type: ignore[no-untyped-def]
     return level[0]
 
 
-@lru_cache(maxsize=None)
+@cache
 def bernstein_gram(degree: int) -> FloatArray:
     """G[j, k] = integral over [0, 1] of B_j,d B_k,d d tau."""
     d = degree
