@@ -41,6 +41,11 @@ def test_a_bad_scenario_is_an_error_with_nothing_written(tmp_path, capsys):
 
 
 def test_the_thrust_vector_variant_fixes_the_elevator():
-    lay = paper_figure.THRUST_VECTOR_ONLY
-    assert lay.slices()["elevator"].stop == lay.slices()["elevator"].start
-    assert all(not n.startswith("a_elevator") for n in lay.names)
+    from airship_dt_control.synthesis import DTLandingController, SynthesisConfig
+    from airship_sim.scenario import load_scenario
+
+    program = paper_figure.THRUST_VECTOR_ONLY
+    assert not program.elevator_free
+    ctl = DTLandingController(load_scenario(), SynthesisConfig(program=program))
+    # the elevator's coefficients are bounded to 0: every program keeps it there
+    assert ctl.limits.lower[2] == ctl.limits.upper[2] == 0.0
