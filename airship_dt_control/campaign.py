@@ -643,7 +643,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="Dryden level replacing the scenario's (default light)")
     p.add_argument("--gust-penetration", choices=("point", "hull"), default=None,
                    help="how the turbulence meets the hull, replacing the scenario's: a "
-                        "point gust (MODEL.md) or the hull mean of a frozen field")
+                        "point gust (docs/physics.md) or the hull mean of a frozen field")
     p.add_argument("--seeds", type=int, default=50, help="number of seeds (default 50)")
     p.add_argument("--first-seed", type=int, default=0,
                    help="wind seed of the first run (default 0); run k uses first + k")

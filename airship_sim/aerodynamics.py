@@ -1,9 +1,9 @@
-"""Hull, fin and elevator aerodynamics in the Jones & DeLaurier form (MODEL.md).
+"""Hull, fin and elevator aerodynamics in the Jones & DeLaurier form (docs/physics.md).
 
 Body FRD axes, origin at the CV; (u_r, w_r) the air-relative velocity in body
 axes, V_r its (regularised) magnitude, alpha = atan2(w_r, u_r). All functions
 run on floats and on traced expressions, and are written in the DT-friendly
-forms of MODEL.md, without alpha itself:
+forms of docs/physics.md, without alpha itself:
 
     Q sin 2a = rho u_r w_r,       cos(a/2) = sqrt((V + u_r) / (2 V)),
     Q cos a |cos a| = rho/2 u_r|u_r|,
@@ -46,7 +46,7 @@ __all__ = [
 def profile_radius(hull: HullConfig, xi: float) -> float:
     """Radius r [m] of the fitted profile r^2 = R^2 (1 - |xi/a|^n), a = L/2, at arm xi [m].
 
-    The profile is symmetric about the CV (its centroid); MODEL.md fits it to the
+    The profile is symmetric about the CV (its centroid); docs/physics.md fits it to the
     hull with n = ``profile_exponent``.
     """
     a = 0.5 * hull.length

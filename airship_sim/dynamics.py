@@ -43,7 +43,7 @@ vehicle and segment data: the inverse mass matrix (computed once per segment,
 so the rhs is a plain chain of elementary operations), mass and CG, Lamb's added
 masses, aerodynamic areas, Gauss stations, thrust fit, limits, gear points.
 
-Equations (MODEL.md): M [du dw dq]^T = [X Z M_th]^T with
+Equations (docs/physics.md): M [du dw dq]^T = [X Z M_th]^T with
     X = -m(q w - x_G q^2) - A33 w_r q + X_a + X_T + (B - W) sin th + X_gust
     Z =  m(q u + z_G q^2) + A11 u_r q + Z_a + Z_T + (W - B) cos th + Z_gust
     M_th = -m q (z_G w + x_G u) + M_a + M_T - W (z_G sin th + x_G cos th)
@@ -52,7 +52,7 @@ gust terms are Froude-Krylov plus added mass of the accelerating air:
     X_gust = rho V a_gx + A11 du_gb,  Z_gust = rho V a_gz + A33 dw_gb
 with (a_gx, a_gz) the earth-axes wind acceleration rotated into body axes and
 du_gb = a_gx - q w_gb, dw_gb = a_gz + q u_gb the rates of the body components
-(consistent with du, dw on the left). MODEL.md writes (rho V + A11) du_gb; the
+(consistent with du, dw on the left). docs/physics.md writes (rho V + A11) du_gb; the
 Froude-Krylov part differs from it by rho V q w_gb, which this form keeps.
 
 Near hover: V_r = sqrt(u_r^2 + w_r^2 + v_eps^2) with v_eps the parameter

@@ -4,7 +4,7 @@
 variants with the elevator fixed (``msg_configs/scenarios/open_loop_mu0.yaml``: thrust
 vector horizontal, mu = 0; ``open_loop_mu90.yaml``: thrust vector down, mu = 90 deg) with
 the DT integrator and writes ``DIR/open_loop_altitude_distance.png``. The synthesised
-mu_AUT variant (issue 4) joins through :func:`altitude_distance_figure`'s extra labelled
+mu_AUT variant joins through :func:`altitude_distance_figure`'s extra labelled
 trajectories. A bad scenario file, or one without an ``open_loop`` section, is an
 error message and exit code 2, with nothing written.
 """

@@ -5,7 +5,7 @@ the MIL-F-8785C altitude formulas are evaluated in feet internally.
 
 Frames
 ------
-Earth axes of MODEL.md: x_E along the approach track, z_E down. The longitudinal gust
+Earth axes of docs/physics.md: x_E along the approach track, z_E down. The longitudinal gust
 component u_g is along +x_E, the vertical gust component w_g along +z_E (down), so a
 positive w_g is a *downdraft*.
 
@@ -24,7 +24,7 @@ integral over omega in [0, inf) equal to sigma^2):
     Phi_w(omega) = sigma_w^2 (L_w / (pi V)) (1 + 3 (L_w omega / V)^2)
                    / (1 + (L_w omega / V)^2)^2
 
-realised by the shaping filters of MODEL.md
+realised by the shaping filters of docs/physics.md
 
     H_u(s) = sigma_u sqrt(2 L_u / (pi V)) / (1 + L_u s / V)
     H_w(s) = sigma_w sqrt(L_w / (pi V)) (1 + sqrt(3) L_w s / V) / (1 + L_w s / V)^2.
@@ -51,7 +51,7 @@ stays unit-variance at every sample (no start-up or variance transients) and its
 correlation follows the local L / V, i.e. the filters advance in distance flown through the
 air.
 
-Near hover the filters become singular as V -> 0 (MODEL.md): the airspeed used is
+Near hover the filters become singular as V -> 0 (docs/physics.md): the airspeed used is
 max(V_air, V_min). The altitude is clamped into [h_min, 1000 ft]: MIL-F-8785C uses a 10 ft
 minimum, and above 1000 ft the low-altitude form no longer applies (the specification then
 blends into the medium/high-altitude model, which is not implemented here; at 1000 ft the
@@ -84,7 +84,7 @@ FT_TO_M = 0.3048
 KT_TO_MPS = 1852.0 / 3600.0
 """Knot [m/s]."""
 W20_KT: dict[str, float] = {"none": 0.0, "light": 15.0, "moderate": 30.0, "severe": 45.0}
-"""Wind speed at 20 ft for the named intensities [kt], MIL-F-8785C fig. 10 / MODEL.md."""
+"""Wind speed at 20 ft for the named intensities [kt], MIL-F-8785C fig. 10 / docs/physics.md."""
 MIL_MIN_ALTITUDE_FT = 10.0
 """Minimum altitude of the low-altitude formulas, MIL-F-8785C [ft]."""
 LOW_ALTITUDE_MAX_FT = 1000.0

@@ -1,4 +1,4 @@
-"""Propulsion: speed-dependent maximum thrust and the thrust forces (MODEL.md "Thrust").
+"""Propulsion: speed-dependent maximum thrust and the thrust forces (docs/physics.md "Thrust").
 
 Side pair: total thrust T_s of ``side_engines`` engines, swivel mu_s
 (0 = forward, 90 deg = up), at (x_s, z_s). Rear engine: T_r, swivel mu_r

@@ -139,7 +139,7 @@ def hull_gust_stations(hull: HullConfig, n: int = HULL_GUST_STATIONS
 class WindSpec:
     """Disturbances: mean wind, Dryden turbulence (``turbulence``: none, light,
     moderate, severe: W20 = 0 / 15 / 30 / 45 kt), 1-cosine gusts, seed, and how the
-    turbulence meets the hull (``gust_penetration``: ``point``, MODEL.md's point model,
+    turbulence meets the hull (``gust_penetration``: ``point``, docs/physics.md's point model,
     or ``hull``, a frozen field carried past the hull, :mod:`airship_sim.wind`)."""
 
     direction: str

@@ -8,9 +8,9 @@ quantity is SI (m, kg, kg m^2, rad, N, s) once loaded.
   :class:`VehicleConfig` (every number checked for unit and range).
 * :class:`MassProperties` holds mass, CG and pitch inertia about the CV for one
   segment; :func:`ballast_drop` gives the properties after a drop (the paper's
-  eq. 7 as a segment boundary; MODEL.md "Ballast drop").
+  eq. 7 as a segment boundary; docs/physics.md "Ballast drop").
 * :func:`added_masses` and :func:`mass_matrix` give Lamb's added masses and the
-  3x3 mass matrix of MODEL.md, inverted once per segment in Python.
+  3x3 mass matrix of docs/physics.md, inverted once per segment in Python.
 """
 
 from __future__ import annotations
@@ -54,7 +54,7 @@ _PI = math.pi
 
 @dataclass(frozen=True)
 class HullConfig:
-    """Envelope geometry and hull aerodynamics (Jones & DeLaurier, MODEL.md)."""
+    """Envelope geometry and hull aerodynamics (Jones & DeLaurier, docs/physics.md)."""
 
     length: float = quantity("m", gt=0.0)
     max_diameter: float = quantity("m", gt=0.0)
@@ -210,7 +210,7 @@ class MassProperties:
     mass [kg] total (structure, gas, ballonet air, ballast); cg_x, cg_z [m] CG in
     body axes from the CV; inertia_cv [kg m^2] pitch inertia about the CV
     (I_O = I_yG + m (x_G^2 + z_G^2)); static_heaviness [kg] = (W - B)/g, held
-    constant below pressure height by the ballonets (MODEL.md).
+    constant below pressure height by the ballonets (docs/physics.md).
     """
 
     mass: float
@@ -246,7 +246,7 @@ def ballast_drop(props: MassProperties, dropped_mass: float, x_b: float,
                  z_b: float) -> MassProperties:
     """Mass properties after dropping ``dropped_mass`` [kg] from station (x_b, z_b) [m].
 
-    The paper's eq. 7 (segment conjugation) with MODEL.md "Ballast drop":
+    The paper's eq. 7 (segment conjugation) with docs/physics.md "Ballast drop":
     m' = m - dm, x_G' = (m x_G - dm x_b)/m', z_G' = (m z_G - dm z_b)/m',
     I_O' = I_O - dm (x_b^2 + z_b^2) about the fixed CV, heaviness' = heaviness - dm.
     Velocities stay continuous (the water leaves at the ship's velocity), so the
@@ -280,7 +280,7 @@ class AddedMasses:
 
 
 def added_masses(hull: HullConfig, density: float | None = None) -> AddedMasses:
-    """A11 = k1 rho V, A33 = k2 rho V, A55 = k' rho I_V (MODEL.md, Lamb's factors).
+    """A11 = k1 rho V, A33 = k2 rho V, A55 = k' rho I_V (docs/physics.md, Lamb's factors).
 
     ``density`` [kg/m^3] defaults to ISA sea level; per segment use the density at
     the segment's start altitude (the added masses are segment constants).
@@ -293,7 +293,7 @@ def added_masses(hull: HullConfig, density: float | None = None) -> AddedMasses:
 
 
 def mass_matrix(props: MassProperties, added: AddedMasses) -> np.ndarray:
-    """The 3x3 mass matrix of MODEL.md acting on [du, dw, dq] (body FRD, about the CV).
+    """The 3x3 mass matrix of docs/physics.md acting on [du, dw, dq] (body FRD, about the CV).
 
     M = [[m + A11, 0, m z_G], [0, m + A33, -m x_G], [m z_G, -m x_G, I_O + A55]].
     """

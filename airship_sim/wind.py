@@ -4,11 +4,11 @@ Pure Python + numpy, no ROS, no vehicle data. SI units at the interface.
 
 Frames and sign convention
 --------------------------
-Earth axes of MODEL.md: x_E along the approach track (the direction the airship flies to
+Earth axes of docs/physics.md: x_E along the approach track (the direction the airship flies to
 the landing point), z_E down. The wind is the velocity of the air relative to the ground
 in these axes: u_g along +x_E, w_g along +z_E (so w_g > 0 is a downdraft). A *head wind*
 blows against the direction of flight, i.e. toward -x_E: a head wind of speed W gives
-u_g = -W < 0, and with MODEL.md's u_r = u - u_gb the airspeed exceeds the ground speed by
+u_g = -W < 0, and with docs/physics.md's u_r = u - u_gb the airspeed exceeds the ground speed by
 W. A tail wind gives u_g = +W.
 
 Wind seen by the integrator
@@ -21,7 +21,7 @@ be an analytic function of time. :meth:`WindModel.advance` returns, per tick, a
 
 with t_ref = t_k. Its end values are the tick-boundary values of the total wind, so the
 wind is continuous across ticks (the end of one tick is, to rounding, the start of the
-next) and its acceleration ug1, wg1 (the gust-acceleration terms of MODEL.md) is constant
+next) and its acceleration ug1, wg1 (the gust-acceleration terms of docs/physics.md) is constant
 inside a tick and steps at tick boundaries, which are segment boundaries anyway.
 
 The tick-boundary value is the sum of
@@ -43,7 +43,7 @@ The tick-boundary value is the sum of
 
 Gust penetration along the hull (``TurbulenceConfig.hull_stations``)
 --------------------------------------------------------------------
-MODEL.md applies the Dryden gust at one point. Near the ground the vertical scale
+docs/physics.md applies the Dryden gust at one point. Near the ground the vertical scale
 L_w = h is 3-30 m, far below the 75 m hull, and a point gust then drives the whole
 hull with eddies that in the air cancel along it. With stations the turbulence is a
 field frozen in the air (Taylor's hypothesis) that the air carries past the hull at the
@@ -219,11 +219,11 @@ class TurbulenceConfig:
             / 45 kt), or W20 itself as a number in knots (>= 0).
         sample_interval_s: sample interval T_s of the generator [s] (> 0).
         min_airspeed_mps: V_min [m/s] (> 0); the filters use max(V_air, V_min) since they are
-            singular at V = 0 (MODEL.md suggests 1-2 m/s).
+            singular at V = 0 (docs/physics.md suggests 1-2 m/s).
         min_altitude_m: altitude clamp [m] (> 0; MIL-F-8785C: 10 ft = 3.048 m).
         hull_stations: gust penetration along the hull (see "Gust penetration" in the
             module docstring): pairs (distance d_i [m] aft of the leading station, weight
-            c_i), weights summing to 1; empty (default) is the point model of MODEL.md.
+            c_i), weights summing to 1; empty (default) is the point model of docs/physics.md.
     """
 
     intensity: str | float = "light"

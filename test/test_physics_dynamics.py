@@ -1,5 +1,5 @@
 """The equations of motion: tracing, float evaluation, actuators, gusts, touchdown,
-and the sanity figures of MODEL.md with scipy DOP853 on the float right-hand side."""
+and the sanity figures of docs/physics.md with scipy DOP853 on the float right-hand side."""
 
 from __future__ import annotations
 
@@ -193,11 +193,11 @@ def test_touchdown_geometry(vehicle: VehicleConfig, model: dt.Model,
                                                - 10.45 * math.cos(th), rear])
 
 
-# --- sanity figures of MODEL.md ---------------------------------------------------------
+# --- sanity figures of docs/physics.md ---------------------------------------------------------
 
 
 def test_top_speed_full_thrust_pitch_held(model: dt.Model, params: np.ndarray) -> None:
-    """About 126 km/h (MODEL.md quick simulation; 125 km/h published), within 5 %.
+    """About 126 km/h (docs/physics.md quick simulation; 125 km/h published), within 5 %.
 
     All three engines at full lever, thrust forward; pitch held at 0 by a PID
     elevator loop (the ship is unstable in pitch at speed without it).
@@ -220,7 +220,7 @@ def test_top_speed_full_thrust_pitch_held(model: dt.Model, params: np.ndarray) -
 
 
 def test_free_pitch_oscillation_period(vehicle: VehicleConfig, model: dt.Model) -> None:
-    """About 25 s (MODEL.md; JSBSim 26.6 s), within 10 %; and the small-oscillation
+    """About 25 s (docs/physics.md; JSBSim 26.6 s), within 10 %; and the small-oscillation
     period sqrt(I_eff / (W z_G)) of this mass matrix within 1 %."""
     props = MassProperties.from_config(vehicle).with_heaviness(0.0)
     p = pack_parameters(vehicle, props)
@@ -238,7 +238,7 @@ def test_free_pitch_oscillation_period(vehicle: VehicleConfig, model: dt.Model) 
 
 
 def test_free_descent_300kg_heavy(model: dt.Model, params: np.ndarray) -> None:
-    """About 2.8 m/s at 300 kg heavy, engines off (MODEL.md; JSBSim 2.65), within 15 %."""
+    """About 2.8 m/s at 300 kg heavy, engines off (docs/physics.md; JSBSim 2.65), within 15 %."""
     res = _run(model, params, pack_state(z_e=-250.0), 70.0, pack_inputs())
     t = np.array([60.0, 70.0])
     z = res.sol(t)[IDX["z_e"]]  # type: ignore[attr-defined]
@@ -250,7 +250,7 @@ def test_free_descent_300kg_heavy(model: dt.Model, params: np.ndarray) -> None:
 def test_hover_trim_thrusts(vehicle: VehicleConfig, model: dt.Model,
                             params: np.ndarray) -> None:
     """300 kg heavy, side pair and rear thrust vertical: 2.4 kN side + 0.5 kN rear
-    (MODEL.md), within 10 %; and the trim holds for 60 s under DOP853."""
+    (docs/physics.md), within 10 %; and the trim holds for 60 s under DOP853."""
     up = math.pi / 2.0
 
     def residual(levers: np.ndarray) -> np.ndarray:

@@ -350,7 +350,7 @@ def test_mean_wind_sign_convention() -> None:
     st = tail.advance(0.0, 0.1, 50.0, 10.0)
     assert sh.ug0 == -4.0 and sh.ug1 == 0.0 and sh.wg0 == 0.0
     assert st.ug0 == 4.0
-    # MODEL.md: u_r = u - u_gb. Level flight along +x_E at ground speed 8 m/s into a head
+    # docs/physics.md: u_r = u - u_gb. Level flight along +x_E at ground speed 8 m/s into a head
     # wind of 4 m/s gives 12 m/s airspeed.
     theta, u_ground = 0.0, 8.0
     u_gb = sh.ug0 * math.cos(theta) - sh.wg0 * math.sin(theta)

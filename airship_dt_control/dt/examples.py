@@ -54,7 +54,7 @@ def longitudinal_vehicle() -> Model:
     inclination mu (rad). Quadratic drag (x|x|), lift from the angle of attack
     (a quotient), airspeed (a square root), gravity and kinematics (sin, cos,
     products), a pendulum moment. Not the airship model: the engine's
-    reference problem of DT.md ("a 6-state vehicle-like model")."""
+    engine's 6-state vehicle-like reference problem."""
 
     def rhs(t: Any, x: Vars, u: Vars, p: Vars) -> list[Any]:
         speed = sqrt(x.u * x.u + x.w * x.w + 1.0)

@@ -13,7 +13,7 @@ initial:
   rear_swivel: {value: 0, unit: deg}
   side_lever: {value: 0.43, unit: "1"}
   rear_lever: {value: 0.0, unit: "1"}
-  static_heaviness: {value: 300, unit: kg, source: "MODEL.md: 300 kg heavy (400 allowed)"}
+  static_heaviness: {value: 300, unit: kg, source: "docs/physics.md: 300 kg heavy (400 allowed)"}
 landing:
   target_distance: {value: 60, unit: m, note: "along-track set distance of the CV"}
   landing_time: {value: 30, unit: s}
@@ -24,7 +24,7 @@ wind:
   direction: head
   turbulence: none
   sample_interval: {value: 0.1, unit: s}
-  min_airspeed: {value: 1.5, unit: m/s, source: "MODEL.md: V = max(V_air, 1-2 m/s)"}
+  min_airspeed: {value: 1.5, unit: m/s, source: "docs/physics.md: V = max(V_air, 1-2 m/s)"}
   seed: 0
 actuator_limits:
   side_swivel_min: {value: 0, unit: deg, source: "seed paper"}
@@ -36,8 +36,8 @@ actuator_limits:
   lever_max: {value: 1.0, unit: "1"}
   elevator: {value: 20, unit: deg, source: "type certificate"}
 touchdown_limits:
-  max_sink_rate: {value: 0.5, unit: m/s, source: "MODEL.md: touch down below 0.5 m/s"}
-  max_along_track_error: {value: 5, unit: m, source: "issue 4: 95 % within 5 m"}
+  max_sink_rate: {value: 0.5, unit: m/s, source: "docs/physics.md: touch down below 0.5 m/s"}
+  max_along_track_error: {value: 5, unit: m, source: "docs/physics.md, the landing"}
   max_ground_speed: {value: 1.0, unit: m/s, note: "ground crew catches the nose line"}
   max_pitch: {value: 5, unit: deg}
 control_rate_hz: 10

@@ -6,7 +6,7 @@
 # down; altitude of the centre of volume (CV) above the field. Every number is
 # {value, unit[, source, note]} and is converted to SI on load.
 #
-# Why these numbers (MODEL.md "Landing, as the seed paper frames it": approach
+# Why these numbers (docs/physics.md "Landing, as the seed paper frames it": approach
 # into wind at low airspeed, 20-40 km/h, end in a hover, descend at 0.5-1.5 m/s,
 # touch down below 0.5 m/s):
 # - 120 m above the field at 12 m/s (43 km/h) airspeed into a 4 m/s head wind:
@@ -32,7 +32,7 @@ initial:
   rear_swivel: {value: 0, unit: deg}
   side_lever: {value: 0.43, unit: "1"}
   rear_lever: {value: 0.0, unit: "1"}
-  static_heaviness: {value: 300, unit: kg, source: "MODEL.md: 300 kg heavy (400 allowed)"}
+  static_heaviness: {value: 300, unit: kg, source: "docs/physics.md: 300 kg heavy (400 allowed)"}
 landing:
   target_distance: {value: 1000, unit: m, note: "along-track set distance of the CV"}
   landing_time: {value: 180, unit: s}
@@ -46,10 +46,10 @@ wind:
   # hypothesis), the hull feeling its area-weighted mean (airship_sim.wind): near the
   # ground L_w = h is 3-30 m and a point gust drives the whole hull with eddies that
   # cancel along it (sigma_w at touchdown 0.77 m/s as a point, 0.32 m/s as the mean);
-  # "point" is MODEL.md's point model
+  # "point" is docs/physics.md's point model
   gust_penetration: hull
   sample_interval: {value: 0.1, unit: s}
-  min_airspeed: {value: 1.5, unit: m/s, source: "MODEL.md: V = max(V_air, 1-2 m/s)"}
+  min_airspeed: {value: 1.5, unit: m/s, source: "docs/physics.md: V = max(V_air, 1-2 m/s)"}
   seed: 1
   gusts:
     - {start: {value: 100, unit: s}, ramp: {value: 4, unit: s}, amplitude: {value: 1.5, unit: m/s}, axis: w, shape: full}
@@ -63,8 +63,8 @@ actuator_limits:
   lever_max: {value: 1.0, unit: "1"}
   elevator: {value: 20, unit: deg, source: "type certificate"}
 touchdown_limits:
-  max_sink_rate: {value: 0.5, unit: m/s, source: "MODEL.md: touch down below 0.5 m/s"}
-  max_along_track_error: {value: 5, unit: m, source: "issue 4: 95 % within 5 m"}
+  max_sink_rate: {value: 0.5, unit: m/s, source: "docs/physics.md: touch down below 0.5 m/s"}
+  max_along_track_error: {value: 5, unit: m, source: "docs/physics.md, the landing"}
   max_ground_speed: {value: 1.0, unit: m/s, note: "ground crew catches the nose line"}
   max_pitch: {value: 5, unit: deg}
 control_rate_hz: 10
