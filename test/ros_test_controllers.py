@@ -81,7 +81,6 @@ class Killable:
     def __init__(self, inner: LandingController, scenario: Any) -> None:
         self.inner = inner
         self.kill_at = float(os.environ.get("AIRSHIP_TEST_KILL_AT_S", "nan"))
-        self._planned = float(scenario.landing.landing_time)
 
     @property
     def reports(self) -> list[CycleReport]:
@@ -98,10 +97,10 @@ class Killable:
 
     @property
     def planned_landing_time(self) -> float:
-        return self._planned
+        return self.inner.planned_landing_time
 
     def predicted_path(self, t: float, state: Any) -> np.ndarray:
-        return np.zeros((0, 3))
+        return self.inner.predicted_path(t, state)
 
 
 def baseline_killable(scenario: Any) -> Killable:

@@ -31,7 +31,7 @@ from airship_sim.vehicle import MassProperties, drop_tank
 
 from .config import SynthesisConfig, load_synthesis_config
 from .problem import LandingProblem, PlanSetting, ProblemEvaluation
-from .program import CHANNELS, ChannelLimits, ProgramLayout
+from .program import ChannelLimits, ProgramLayout
 from .solver import SolveResult, SQPSolver
 from .supervisor import Phase, after_solve, next_phase
 
@@ -161,7 +161,7 @@ class DTLandingController:
                      self.wind[1] + k * (measured[1] - self.wind[1]))
         self._wind_time = t
 
-    def setting(self, t: float | None = None) -> PlanSetting:
+    def setting(self) -> PlanSetting:
         """The plan's wind, rear swivel and mass properties (a drop still ahead)."""
         after = None if self._dropped else self._params_after
         params = self._params_after if (self._dropped and self._params_after is not None) \
@@ -175,18 +175,9 @@ class DTLandingController:
         assert self.a is not None
         layout, a = self.layout.advance(self.a, t)
         if layout is not self.layout:
-            keep = self._kept_indices(self.layout, layout)
+            keep = self.layout.kept_indices(layout)
             self._correction = self._correction[np.ix_(keep, keep)]
         return layout, a
-
-    @staticmethod
-    def _kept_indices(old: ProgramLayout, new: ProgramLayout) -> FloatArray:
-        idx = np.zeros(new.size, dtype=int)
-        for c in range(len(CHANNELS)):
-            for s in new.active:
-                idx[new.indices(s, c)] = old.indices(s, c)
-        idx[new.t_index] = old.t_index
-        return idx
 
     def evaluate(self, a: FloatArray, t: float, state: FloatArray) -> ProblemEvaluation:
         """S(A), I(A) and their derivatives for program A from (t, state)."""

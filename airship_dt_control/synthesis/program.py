@@ -140,12 +140,17 @@ class ProgramLayout:
         if first == self.first:
             return self, a
         new = ProgramLayout(self.starts, first, self.degrees)
-        out = np.zeros(new.size)
+        return new, a[self.kept_indices(new)]
+
+    def kept_indices(self, later: ProgramLayout) -> NDArray[np.intp]:
+        """For each entry of a ``later`` layout's A (fewer active segments), its index in
+        this layout's A."""
+        idx = np.zeros(later.size, dtype=np.intp)
         for c in range(len(CHANNELS)):
-            for s in new.active:
-                out[new.indices(s, c)] = a[self.indices(s, c)]
-        out[new.t_index] = a[self.t_index]
-        return new, out
+            for s in later.active:
+                idx[later.indices(s, c)] = self.indices(s, c)
+        idx[later.t_index] = self.t_index
+        return idx
 
     def constant(self, values: FloatArray, t_land: float) -> FloatArray:
         """A holding every channel at ``values`` over the whole horizon, touchdown at T."""
