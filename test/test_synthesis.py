@@ -79,7 +79,7 @@ def test_control_cost_gradient_matches_central_differences() -> None:
     a = rng.uniform(0.0, 0.9, LAYOUT.size)
     a[LAYOUT.t_index] = 170.0
     w, r = np.array([0.0, 0.3, 1.0, 0.3]), np.array([2.0, 1.0, 0.0, 1.0])
-    _, grad, _ = LAYOUT.control_cost(a, w, r)
+    _, grad = LAYOUT.control_cost(a, w, r)
     for j in range(a.size):
         h = 1e-6 * max(1.0, abs(a[j]))
         e = np.zeros(a.size)
@@ -94,8 +94,7 @@ def _quadratic_problem(a: np.ndarray) -> ProblemEvaluation:
     cost = float((a[0] - 2) ** 2 + (a[1] - 2) ** 2)
     grad = 2.0 * (a - 2.0)
     s = np.array([a[0] - a[1] - 1.0])
-    return ProblemEvaluation(a, True, s, np.array([[1.0, -1.0]]), cost, grad,
-                             2.0 * np.eye(2), np.zeros(1))
+    return ProblemEvaluation(a, True, s, np.array([[1.0, -1.0]]), cost, grad, np.zeros(1))
 
 
 def test_sqp_meets_the_kkt_conditions_with_an_active_limit() -> None:

@@ -119,8 +119,7 @@ class PlanSetting:
 
 @dataclass
 class ProblemEvaluation:
-    """S(A), I(A) and their exact derivatives at one A; the Gauss-Newton Hessian of G
-    and the exact one of the control part of the cost."""
+    """S(A), I(A) and their exact derivatives at one A."""
 
     a: FloatArray
     ok: bool
@@ -128,7 +127,6 @@ class ProblemEvaluation:
     constraint_jacobian: FloatArray  # dS/dA
     cost: float
     cost_gradient: FloatArray
-    model_hessian: FloatArray
     final_state: FloatArray
     n_steps: int = 0
     message: str = ""
@@ -226,7 +224,7 @@ class LandingProblem:
         def failed(why: str) -> ProblemEvaluation:
             return ProblemEvaluation(a, False, np.full(N_TERMINAL, np.nan),
                                      np.zeros((N_TERMINAL, n_a)), math.inf, np.zeros(n_a),
-                                     np.zeros((n_a, n_a)), x, n_steps, why)
+                                     x, n_steps, why)
 
         legs = self.legs(layout, t, t_land)
         if not legs:
@@ -288,7 +286,7 @@ class LandingProblem:
         s_vec, g_s = self.terminal(x)
         w = self.weights
         iq = self._ix["q"]
-        control, c_grad, c_hess = layout.control_cost(a, self.control_weights,
+        control, c_grad = layout.control_cost(a, self.control_weights,
                                                       self.rate_weights)
         g_q = jac[iq] * math.sqrt(w.terminal_pitch_rate)
         r_q = math.sqrt(w.terminal_pitch_rate) * x[iq]
@@ -296,11 +294,9 @@ class LandingProblem:
         total = cost + control + 0.5 * w.schedule * late * late + 0.5 * r_q * r_q
         grad = cost_grad + c_grad + r_q * g_q
         grad[i_t] += w.schedule * late
-        hess = c_hess + np.outer(g_q, g_q)
-        hess[i_t, i_t] += w.schedule
         js = g_s @ jac
         ok = bool(np.all(np.isfinite(s_vec)) and math.isfinite(total))
-        return ProblemEvaluation(a, ok, s_vec, js, total, grad, hess, x, n_steps)
+        return ProblemEvaluation(a, ok, s_vec, js, total, grad, x, n_steps)
 
     def gear_height(self, x: FloatArray) -> tuple[float, FloatArray]:
         """The lowest gear point's height above the field [m] and its gradient."""

@@ -163,12 +163,11 @@ class ProgramLayout:
 
     # -- the control part of the cost (exact) ---------------------------------------
     def control_cost(self, a: FloatArray, weights: FloatArray, rate_weights: FloatArray
-                     ) -> tuple[float, FloatArray, FloatArray]:
+                     ) -> tuple[float, FloatArray]:
         """The integral over the active segments of sum_c w_c u_c^2 + r_c (du_c/dt)^2,
-        with its gradient and a positive semi-definite Hessian in A (exact but for the
-        cross terms between the last segment's coefficients and T)."""
+        and its gradient in A."""
         n = self.size
-        value, grad, hess = 0.0, np.zeros(n), np.zeros((n, n))
+        value, grad = 0.0, np.zeros(n)
         i_t = self.t_index
         t_land = float(a[i_t])
         for s in self.active:
@@ -185,11 +184,9 @@ class ProgramLayout:
                 v1, v2 = 0.5 * b @ q1 @ b, 0.5 * b @ q2 @ b
                 value += length * v1 + v2 / length
                 grad[idx] += length * (q1 @ b) + (q2 @ b) / length
-                hess[np.ix_(idx, idx)] += length * q1 + q2 / length
                 if last:
                     grad[i_t] += v1 - v2 / length ** 2
-                    hess[i_t, i_t] += 2.0 * v2 / length ** 3
-        return value, grad, hess
+        return value, grad
 
     def proximal_metric(self, ranges: FloatArray, time_scale: float) -> FloatArray:
         """Diagonal metric of a change of A: 1 / range^2 per coefficient of each channel,
