@@ -16,9 +16,11 @@ cost:               # I = G + integral of Phi (eq. 6)
   swivel_rate: {value: 0.1, unit: "1", note: "times (d mu/dt / rate limit)^2"}
   lever_rate: {value: 1.0, unit: "1", note: "[s^2] times the squared lever rates"}
   pitch_rate: {value: 100, unit: "1", note: "[s^2/rad^2] times q^2"}
-  pitch: {value: 1.0, unit: "1", note: "[1/rad^2] times theta^2"}
+  pitch: {value: 30, unit: "1", note: "[1/rad^2] times theta^2"}
   sink: {value: 0.1, unit: "1", note: "[s^2/m^2] times (dh/dt)^2"}
   acceleration: {value: 100, unit: "1", note: "[s^4/m^2] times (du/dt^2 + dw/dt^2)"}
+  clearance: {value: 0.3, unit: "1", note: "times the sum over the gear points of exp(-h_k / clearance_height)"}
+  clearance_height: {value: 1.5, unit: m}
   schedule: {value: 0.1, unit: "1", note: "[1/s^2] times (T - the scenario's landing time)^2 / 2"}
   terminal_pitch_rate: {value: 1000, unit: "1", note: "[s^2/rad^2] times q(T)^2 / 2"}
   proximal: {value: 1.0e-4, unit: "1", note: "times the squared change of A per channel range"}
@@ -35,6 +37,8 @@ solver:             # SQP with daqp QP subproblems (eqs. 12-13 with the actuator
   max_evaluations: 3
   cold_max_iterations: 80
   line_search_trials: 8
+  trust_radius: {value: 0.1, unit: "1", note: "largest step of a tracking cycle, per channel range (T: per 10 s)"}
+  cold_radius: {value: 0.25, unit: "1", note: "the same in a cold start"}
   regularisation: {value: 1.0e-9, unit: "1"}
   elastic_weight: {value: 1.0e+4, unit: "1"}
 supervisor:

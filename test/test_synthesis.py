@@ -74,27 +74,31 @@ def test_advancing_past_a_segment_keeps_the_program() -> None:
         np.testing.assert_allclose(new.evaluate(b, t), LAYOUT.evaluate(a, t), atol=1e-12)
 
 
-def test_control_cost_gradient_matches_central_differences() -> None:
+def test_control_cost_derivatives_match_central_differences() -> None:
     rng = np.random.default_rng(6)
     a = rng.uniform(0.0, 0.9, LAYOUT.size)
     a[LAYOUT.t_index] = 170.0
     w, r = np.array([0.0, 0.3, 1.0, 0.3]), np.array([2.0, 1.0, 0.0, 1.0])
-    _, grad = LAYOUT.control_cost(a, w, r)
+    _, grad, hess = LAYOUT.control_cost(a, w, r)
     for j in range(a.size):
         h = 1e-6 * max(1.0, abs(a[j]))
         e = np.zeros(a.size)
         e[j] = h
         fd = (LAYOUT.control_cost(a + e, w, r)[0] - LAYOUT.control_cost(a - e, w, r)[0]) / 2 / h
         assert grad[j] == pytest.approx(fd, rel=1e-6, abs=1e-8)
+        fd_grad = (LAYOUT.control_cost(a + e, w, r)[1]
+                   - LAYOUT.control_cost(a - e, w, r)[1]) / 2 / h
+        np.testing.assert_allclose(hess[:, j], fd_grad, rtol=1e-5, atol=1e-7)
 
 
 # -- the solver ------------------------------------------------------------------------
-def _quadratic_problem(a: np.ndarray) -> ProblemEvaluation:
+def _quadratic_problem(a: np.ndarray, derivatives: bool = True) -> ProblemEvaluation:
     """min (x - 2)^2 + (y - 2)^2 s.t. x - y = 1 (so x = 2.5, y = 1.5 unconstrained)."""
     cost = float((a[0] - 2) ** 2 + (a[1] - 2) ** 2)
     grad = 2.0 * (a - 2.0)
     s = np.array([a[0] - a[1] - 1.0])
-    return ProblemEvaluation(a, True, s, np.array([[1.0, -1.0]]), cost, grad, np.zeros(1))
+    return ProblemEvaluation(a, True, s, np.array([[1.0, -1.0]]), cost, grad, np.zeros(1),
+                             hessian=2.0 * np.eye(2) if derivatives else None)
 
 
 def test_sqp_meets_the_kkt_conditions_with_an_active_limit() -> None:
@@ -105,7 +109,7 @@ def test_sqp_meets_the_kkt_conditions_with_an_active_limit() -> None:
         return c, np.array([-10.0, -10.0]) - a, np.array([2.2, 10.0]) - a   # x <= 2.2
 
     res = solver.solve(_quadratic_problem, np.array([0.0, 0.0]), limits, np.zeros(2),
-                       2.0 * np.eye(2), np.ones(2), max_iterations=20)
+                       np.ones(2), max_iterations=20, radius=10.0)
     assert res.status is SolveStatus.CONVERGED
     np.testing.assert_allclose(res.a, [2.2, 1.2], atol=1e-9)
 

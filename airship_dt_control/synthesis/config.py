@@ -50,7 +50,10 @@ class CostWeights:
     ``swivel_rate`` (d mu / dt / rate limit)^2, ``lever_rate`` ((d lever / dt)^2 +
     (d rear lever / dt)^2) [s^2]. State part of Phi, integrated spectrally (eq. 3) along
     the predicted path: ``pitch_rate`` q^2 [s^2/rad^2], ``pitch`` theta^2 [1/rad^2],
-    ``sink`` (dh/dt)^2 [s^2/m^2], ``acceleration`` (du/dt^2 + dw/dt^2) [s^4/m^2].
+    ``sink`` (dh/dt)^2 [s^2/m^2], ``acceleration`` (du/dt^2 + dw/dt^2) [s^4/m^2],
+    ``clearance`` sum over the gear points of exp(-h_k / ``clearance_height``), h_k the
+    point's height above the field [m] (the ground as a smooth barrier along the path:
+    the terminal conditions put the gear on it only at T).
     ``schedule``: 1/2 w (T - T_s)^2 [1/s^2], T the free touchdown time, T_s the
     scenario's landing time.
     Terminal part G: ``terminal_pitch_rate`` q(T)^2 [s^2/rad^2]. ``proximal``: the
@@ -62,9 +65,11 @@ class CostWeights:
     swivel_rate: float = quantity("1", ge=0.0, default=0.1)
     lever_rate: float = quantity("1", ge=0.0, default=1.0)
     pitch_rate: float = quantity("1", ge=0.0, default=100.0)
-    pitch: float = quantity("1", ge=0.0, default=1.0)
+    pitch: float = quantity("1", ge=0.0, default=30.0)
     sink: float = quantity("1", ge=0.0, default=0.1)
     acceleration: float = quantity("1", ge=0.0, default=100.0)
+    clearance: float = quantity("1", ge=0.0, default=0.3)
+    clearance_height: float = quantity("m", gt=0.0, default=1.5)
     schedule: float = quantity("1", ge=0.0, default=0.1)
     terminal_pitch_rate: float = quantity("1", ge=0.0, default=1000.0)
     proximal: float = quantity("1", ge=0.0, default=1e-4)
@@ -101,6 +106,10 @@ class SolverConfig:
     #: SQP iterations of a cold start (the first cycle, a re-plan)
     cold_max_iterations: int = integer(ge=1, le=1000, default=80)
     line_search_trials: int = integer(ge=1, le=30, default=8)
+    #: the trust region's largest radius, relative to each channel's range and to 10 s
+    #: for T: in a tracking cycle, and in a cold start
+    trust_radius: float = quantity("1", gt=0.0, le=10.0, default=0.1)
+    cold_radius: float = quantity("1", gt=0.0, le=10.0, default=0.25)
     #: added to the Hessian's diagonal (relative to its largest diagonal entry)
     regularisation: float = quantity("1", ge=0.0, default=1e-9)
     #: weight of the violation of S in the elastic QP (used when the QP is infeasible)

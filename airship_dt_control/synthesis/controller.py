@@ -91,7 +91,7 @@ class DTLandingController:
         self._wind_time: float | None = None
         self.phase = Phase.COLD_START
         self.a: FloatArray | None = None
-        self._correction = np.zeros((self.layout.size, self.layout.size))
+        self._radius = cfg.solver.trust_radius
         self._planned: float | None = None
         self.reports: list[CycleReport] = []
         self.last_report: CycleReport | None = None
@@ -173,16 +173,14 @@ class DTLandingController:
 
     def _advance(self, t: float) -> tuple[ProgramLayout, FloatArray]:
         assert self.a is not None
-        layout, a = self.layout.advance(self.a, t)
-        if layout is not self.layout:
-            keep = self.layout.kept_indices(layout)
-            self._correction = self._correction[np.ix_(keep, keep)]
-        return layout, a
+        return self.layout.advance(self.a, t)
 
-    def evaluate(self, a: FloatArray, t: float, state: FloatArray) -> ProblemEvaluation:
-        """S(A), I(A) and their derivatives for program A from (t, state)."""
+    def evaluate(self, a: FloatArray, t: float, state: FloatArray,
+                 derivatives: bool = True) -> ProblemEvaluation:
+        """S(A), I(A) and (with ``derivatives``) their derivatives for program A from
+        (t, state)."""
         return self.problem.evaluate(self.layout, a, t, np.asarray(state, dtype=float),
-                                     self.setting())
+                                     self.setting(), derivatives=derivatives)
 
     def _cold_guess(self, t: float, x: FloatArray) -> FloatArray:
         mu, lever, rear = (float(x[i]) for i in _ACTUATOR_STATES)
@@ -208,8 +206,6 @@ class DTLandingController:
         if cold:
             metric = np.maximum(metric, 1e-3 * self.layout.proximal_metric(self._ranges,
                                                                            10.0))
-        if cold:
-            self._correction = np.eye(self.layout.size) * 1e-3
         try:
             if self._cycle in self.force_failure_at:
                 raise FloatingPointError("forced solver failure (test hook)")
@@ -219,21 +215,21 @@ class DTLandingController:
 
             def solve(a_start: FloatArray, feasibility: bool) -> SolveResult:
                 return self.solver.solve(
-                    lambda a: self.evaluate(a, t, x), a_start,
+                    lambda a, d: self.evaluate(a, t, x, d), a_start,
                     lambda a: self.layout.limit_constraints(a, self.limits, t_min, t_max),
-                    metric, self._correction, scale,
+                    metric, scale,
                     max_iterations=cfg.solver.cold_max_iterations if cold
                     else cfg.solver.max_iterations,
                     max_evaluations=10 ** 6 if cold else cfg.solver.max_evaluations,
-                    feasibility=feasibility, radius=0.25 if cold else 1.0)
+                    feasibility=feasibility,
+                    radius=cfg.solver.cold_radius if cold else self._radius,
+                    max_radius=cfg.solver.cold_radius if cold else cfg.solver.trust_radius)
 
             res: SolveResult = solve(a0, True) if cold else solve(a0, False)
             if cold and res.evaluation.ok:
                 evaluations = res.evaluations
-                self._correction, n_fd = self.solver.lagrangian_hessian(
-                    lambda a: self.evaluate(a, t, x), res.evaluation, scale)
                 res = solve(res.a, False)
-                res.evaluations += evaluations + n_fd
+                res.evaluations += evaluations
         except FloatingPointError as exc:
             mode = CycleMode.FORCED_FAILURE if "forced" in str(exc) else CycleMode.HOLD
             t_land = float(self.a[self.layout.t_index]) if self.a is not None else math.nan
@@ -243,7 +239,7 @@ class DTLandingController:
         usable = res.evaluation.ok
         if usable:
             self.a = res.a
-            self._correction = res.correction
+            self._radius = res.radius if not cold else cfg.solver.trust_radius
             if self._planned is None and converged:
                 self._planned = float(res.a[self.layout.t_index])
         self.phase = after_solve(self.phase, usable)

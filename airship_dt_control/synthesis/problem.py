@@ -5,7 +5,9 @@ Spectral model (eq. 9). The synthesis model is the airship model (eq. 4) with th
 programs of :mod:`.program` in place of its command inputs: on each segment the
 engine derives the spectrum U(k, A_i) of the Bernstein programs (eq. 10) from the same
 expression, so the plan drives the real actuator dynamics (the rate-limited swivel
-servo, the engines' lag). One propagation from the current state x(t) to the touchdown
+servo, the engines' lag). The programs stay within the actuator limits by the
+constraints of the solver, so the model has no clamps of its commands: S and I are
+smooth in A where the programs meet their limits. One propagation from the current state x(t) to the touchdown
 time T, leg after leg at the segment boundaries, gives the terminal state (eq. 11) and,
 by forward-mode derivatives carried on the spectra, its exact Jacobian in A. At a
 segment boundary the state is continuous and the seeds carry over; at a ballast drop
@@ -16,7 +18,7 @@ T is the end of the last leg: dx(T)/dT adds f(x(T)).
 Terminal conditions S(A) = 0 (eq. 12), at T, each row scaled
 (:class:`~.config.TouchdownConfig`):
     h_gear(T) = 0                 the lowest gear point on the ground
-    dh/dt(T) = -v_touchdown       the touchdown sink rate
+    dh_gear/dt(T) = -v_touchdown  its sink rate (the CV's and the pitch rate's part)
     x_E(T) = x_target             over the set distance
     dx_E/dt(T) = 0                no ground speed
     theta(T) = 0                  level
@@ -49,7 +51,8 @@ FloatArray = NDArray[np.float64]
 N_TERMINAL = 5
 #: level_altitude that disarms the ballast-drop event [m] (far below the ground)
 NO_LEVEL = -1.0e4
-_STATE_WEIGHTS = ("w_pitch_rate", "w_pitch", "w_sink", "w_acceleration")
+_STATE_WEIGHTS = ("w_pitch_rate", "w_pitch", "w_sink", "w_acceleration", "w_clearance",
+                  "inv_clearance_height")
 _MODELS: dict[tuple[Any, ...], dt.Model] = {}
 
 
@@ -63,7 +66,7 @@ def synthesis_model(vehicle: VehicleConfig, degrees: tuple[int, int, int, int]) 
     of the running cost as its quadrature. Inputs: the segment's start [s] and inverse
     length [1/s], its coefficients (:func:`coefficient_names`), the rear swivel [rad],
     the plan's wind (earth axes) [m/s], the ballast-drop altitude [m] and the weights."""
-    base = dyn.build_airship_model(vehicle, touchdown_event=False)
+    base = dyn.build_airship_model(vehicle, touchdown_event=False, command_limits=False)
     key = (base.param_names, degrees)
     if key in _MODELS:
         return _MODELS[key]
@@ -92,8 +95,10 @@ def synthesis_model(vehicle: VehicleConfig, degrees: tuple[int, int, int, int]) 
     def cost(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
         f = rhs(t, x, u, p)
         du, dw, hdot = f[0], f[1], -f[4]
+        ground = sum(dt.exp(-h * u.inv_clearance_height) for h in dyn.gear_heights(x, p))
         return [u.w_pitch_rate * x.q * x.q + u.w_pitch * x.theta * x.theta
-                + u.w_sink * hdot * hdot + u.w_acceleration * (du * du + dw * dw)]
+                + u.w_sink * hdot * hdot + u.w_acceleration * (du * du + dw * dw)
+                + u.w_clearance * ground]
 
     level = dt.Event("level", lambda t, x, u, p: -x.z_e - u.level_altitude,
                      direction=-1, terminal=True)
@@ -130,6 +135,10 @@ class ProblemEvaluation:
     final_state: FloatArray
     n_steps: int = 0
     message: str = ""
+    #: the Gauss-Newton model of the cost's Hessian in A (None without derivatives):
+    #: the state part of the running cost from the sensitivities along the path, the
+    #: control part and G exactly
+    hessian: FloatArray | None = None
 
 
 class LandingProblem:
@@ -144,6 +153,8 @@ class LandingProblem:
         self.x_target = float(x_target)
         self.tol = tol
         self.max_steps = 5000
+        #: grid spacing [s] of the Gauss-Newton model of the running cost's Hessian
+        self.hessian_spacing = 2.0
         self.model = synthesis_model(vehicle, degrees)
         self._ta: dt.TaylorIntegrator | None = None
         m = self.model
@@ -191,7 +202,8 @@ class LandingProblem:
         u[self._i["ug0"]], u[self._i["wg0"]] = setting.wind_u, setting.wind_w
         u[self._i["level_altitude"]] = level
         w = self.weights
-        for n, v in zip(_STATE_WEIGHTS, (w.pitch_rate, w.pitch, w.sink, w.acceleration),
+        for n, v in zip(_STATE_WEIGHTS, (w.pitch_rate, w.pitch, w.sink, w.acceleration,
+                                         w.clearance, 1.0 / w.clearance_height),
                         strict=True):
             u[self._i[n]] = v
         return u
@@ -216,6 +228,7 @@ class LandingProblem:
         t_land = float(a[i_t])
         jac = np.zeros((m.n_states, n_a))
         cost, cost_grad = 0.0, np.zeros(n_a)
+        hess = np.zeros((n_a, n_a))
         x = np.array(x0, dtype=float)
         n_steps = 0
         params = setting.params
@@ -252,8 +265,18 @@ class LandingProblem:
                         inv = inputs[self._i["inv_len"]]
                         p_seed[self._i["inv_len"], pos[i_t]] = -inv * inv
                     sens = dt.Sensitivity(state_seed=jac[:, cols], param_seed=p_seed)
-                    res = ta.propagate_until(t_end, sensitivities=sens,
-                                             max_steps=self.max_steps)
+                    n_grid = max(2, int(math.ceil((t_end - t_now) / self.hessian_spacing)))
+                    grid = np.linspace(t_now, t_end, n_grid + 1)[1:]
+                    res = ta.propagate_grid(grid, sensitivities=sens,
+                                            max_steps=self.max_steps)
+                    if res.grid_states is not None and res.grid_jacobians is not None:
+                        done = grid <= res.time
+                        times = np.concatenate([[t_now], grid[done]])
+                        states = np.vstack([x[None, :], res.grid_states[done]])
+                        jacs = np.concatenate([jac[None, :, cols],
+                                               res.grid_jacobians[done]])
+                        r_path = self._path_residuals(times, states, jacs)
+                        hess[np.ix_(cols, cols)] += r_path.T @ r_path
                 n_steps += res.n_steps
                 dropped = res.outcome is dt.Outcome.TERMINAL_EVENT and pending is not None
                 if not (res.outcome is dt.Outcome.TIME_LIMIT or dropped):
@@ -286,7 +309,7 @@ class LandingProblem:
         s_vec, g_s = self.terminal(x)
         w = self.weights
         iq = self._ix["q"]
-        control, c_grad = layout.control_cost(a, self.control_weights,
+        control, c_grad, c_hess = layout.control_cost(a, self.control_weights,
                                                       self.rate_weights)
         g_q = jac[iq] * math.sqrt(w.terminal_pitch_rate)
         r_q = math.sqrt(w.terminal_pitch_rate) * x[iq]
@@ -294,21 +317,67 @@ class LandingProblem:
         total = cost + control + 0.5 * w.schedule * late * late + 0.5 * r_q * r_q
         grad = cost_grad + c_grad + r_q * g_q
         grad[i_t] += w.schedule * late
+        hess += c_hess + np.outer(g_q, g_q)
+        hess[i_t, i_t] += w.schedule
         js = g_s @ jac
         ok = bool(np.all(np.isfinite(s_vec)) and math.isfinite(total))
-        return ProblemEvaluation(a, ok, s_vec, js, total, grad, x, n_steps)
+        return ProblemEvaluation(a, ok, s_vec, js, total, grad, x, n_steps,
+                                 hessian=hess if derivatives else None)
 
-    def gear_height(self, x: FloatArray) -> tuple[float, FloatArray]:
-        """The lowest gear point's height above the field [m] and its gradient."""
-        iz, ith = self._ix["z_e"], self._ix["theta"]
-        s, c = math.sin(x[ith]), math.cos(x[ith])
-        best: tuple[float, FloatArray] | None = None
+    def _path_residuals(self, times: FloatArray, states: FloatArray, jacs: FloatArray
+                        ) -> FloatArray:
+        """Rows r_k of the Gauss-Newton model of the state part of the running cost on
+        one leg, sum_k r_k r_k^T ~ its Hessian in A: at each grid time t_k (from the
+        second) the derivatives in A of sqrt(w dt_k) q, theta, dh/dt and
+        sqrt(w_c dt_k) exp(-h_j / 2 h_c) for each gear point, and of sqrt(w_a dt_k)
+        du/dt, dw/dt by differences of the sensitivities between grid times.
+        ``jacs`` (n, n_states, n_cols): dx(t_k)/dA."""
+        w = self.weights
+        ix = self._ix
+        dt_k = np.diff(times)
+        if dt_k.size == 0:
+            return np.zeros((0, jacs.shape[2]))
+        x, j = states[1:], jacs[1:]
+        th, u, ww = x[:, ix["theta"]], x[:, ix["u"]], x[:, ix["w"]]
+        s, c = np.sin(th), np.cos(th)
+        root = np.sqrt(dt_k)[:, None]
+        j_th, j_u, j_w = j[:, ix["theta"]], j[:, ix["u"]], j[:, ix["w"]]
+        rows = [math.sqrt(w.pitch_rate) * root * j[:, ix["q"]],
+                math.sqrt(w.pitch) * root * j_th,
+                math.sqrt(w.sink) * root * (s[:, None] * j_u - c[:, None] * j_w
+                                            + (u * c + ww * s)[:, None] * j_th)]
+        if w.clearance > 0.0:
+            half = 0.5 / w.clearance_height
+            for xk, zk in self._gear:
+                h = -x[:, ix["z_e"]] + xk * s - zk * c
+                dh = -j[:, ix["z_e"]] + (xk * c + zk * s)[:, None] * j_th
+                r = math.sqrt(w.clearance) * np.sqrt(dt_k) * np.exp(-h * half)
+                rows.append((-half * r)[:, None] * dh)
+        if w.acceleration > 0.0:
+            inv = (math.sqrt(w.acceleration) / np.sqrt(dt_k))[:, None]
+            rows.append(inv * (j_u - jacs[:-1, ix["u"]]))
+            rows.append(inv * (j_w - jacs[:-1, ix["w"]]))
+        return np.vstack(rows)
+
+    def gear_height(self, x: FloatArray) -> tuple[float, FloatArray, float, FloatArray]:
+        """The lowest gear point's height above the field [m] and its rate of change
+        [m/s] (up positive: the CV's climb rate plus the pitch rate's part at the point),
+        each with its gradient in x."""
+        iu, iw, iq, iz, ith = (self._ix[n] for n in ("u", "w", "q", "z_e", "theta"))
+        u, w, q, th = x[iu], x[iw], x[iq], x[ith]
+        s, c = math.sin(th), math.cos(th)
+        best: tuple[float, FloatArray, float, FloatArray] | None = None
         for xk, zk in self._gear:
             h = -x[iz] + xk * s - zk * c
             if best is None or h < best[0]:
+                arm = xk * c + zk * s
                 g = np.zeros(x.size)
-                g[iz], g[ith] = -1.0, xk * c + zk * s
-                best = (h, g)
+                g[iz], g[ith] = -1.0, arm
+                rate = u * s - w * c + arm * q
+                g_rate = np.zeros(x.size)
+                g_rate[iu], g_rate[iw], g_rate[iq] = s, -c, arm
+                g_rate[ith] = u * c + w * s + (-xk * s + zk * c) * q
+                best = (h, g, rate, g_rate)
         assert best is not None
         return best
 
@@ -317,14 +386,14 @@ class LandingProblem:
         iu, iw, ix, ith = (self._ix[n] for n in ("u", "w", "x_e", "theta"))
         u, w, th = x[iu], x[iw], x[ith]
         s, c = math.sin(th), math.cos(th)
-        h, g_h = self.gear_height(x)
+        h, g_h, rate, g_rate = self.gear_height(x)
         g = np.zeros((N_TERMINAL, x.size))
         g[0] = g_h
-        g[1, iu], g[1, iw], g[1, ith] = s, -c, u * c + w * s      # dh/dt
+        g[1] = g_rate                                             # dh_gear/dt
         g[2, ix] = 1.0
         g[3, iu], g[3, iw], g[3, ith] = c, s, -u * s + w * c      # dx_E/dt
         g[4, ith] = 1.0
-        raw = np.array([h, u * s - w * c + self.touchdown.sink_rate, x[ix] - self.x_target,
+        raw = np.array([h, rate + self.touchdown.sink_rate, x[ix] - self.x_target,
                         u * c + w * s, th])
         return raw / self.scales, g / self.scales[:, None]
 

@@ -163,11 +163,12 @@ class ProgramLayout:
 
     # -- the control part of the cost (exact) ---------------------------------------
     def control_cost(self, a: FloatArray, weights: FloatArray, rate_weights: FloatArray
-                     ) -> tuple[float, FloatArray]:
+                     ) -> tuple[float, FloatArray, FloatArray]:
         """The integral over the active segments of sum_c w_c u_c^2 + r_c (du_c/dt)^2,
-        and its gradient in A."""
+        its gradient and its Hessian in A (exact: a quadratic form in the coefficients
+        of each segment, its length a function of T on the last)."""
         n = self.size
-        value, grad = 0.0, np.zeros(n)
+        value, grad, hess = 0.0, np.zeros(n), np.zeros((n, n))
         i_t = self.t_index
         t_land = float(a[i_t])
         for s in self.active:
@@ -184,9 +185,14 @@ class ProgramLayout:
                 v1, v2 = 0.5 * b @ q1 @ b, 0.5 * b @ q2 @ b
                 value += length * v1 + v2 / length
                 grad[idx] += length * (q1 @ b) + (q2 @ b) / length
+                hess[np.ix_(idx, idx)] += length * q1 + q2 / length
                 if last:
                     grad[i_t] += v1 - v2 / length ** 2
-        return value, grad
+                    cross = q1 @ b - (q2 @ b) / length ** 2
+                    hess[idx, i_t] += cross
+                    hess[i_t, idx] += cross
+                    hess[i_t, i_t] += 2.0 * v2 / length ** 3
+        return value, grad, hess
 
     def proximal_metric(self, ranges: FloatArray, time_scale: float) -> FloatArray:
         """Diagonal metric of a change of A: 1 / range^2 per coefficient of each channel,

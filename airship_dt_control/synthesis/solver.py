@@ -8,22 +8,25 @@ Each iteration solves the QP subproblem
 
 with daqp (a dual active-set solver), C the actuator limits on the Bernstein
 coefficients (:meth:`.program.ProgramLayout.limit_constraints`), so every iterate keeps
-the limits. H approximates the Hessian of the Lagrangian: a cold start takes it by forward
-differences of the exact gradient (:meth:`SQPSolver.lagrangian_hessian`, made positive
-definite), every iteration corrects it by a damped BFGS update (Powell), and it is
-carried from cycle to cycle like A itself; a proximal term damps the steps. The KKT residual of
-an iterate is the stationarity ||dI/dA + J^T lambda + C^T nu||_inf with the QP's
-multipliers, which is ||H d||_inf; an iterate is converged when it and ||S||_inf are
-within their tolerances. A QP whose equality rows cannot be met within the limits is
-solved again with S as an elastic (penalised) term. Steps are accepted on the l1 merit
-function I + rho ||S||_1 with backtracking.
+the limits, and a trust region |d_j| <= radius scale_j. H is the evaluation's
+Gauss-Newton model of the cost's Hessian (:class:`~.problem.ProblemEvaluation`), positive
+semi-definite by construction, plus a proximal term that damps the steps: the curvature
+of S (lambda^T d2S/dA2) is left out, as in Gauss-Newton SQP.
+
+The KKT residual of an iterate is the stationarity ||dI/dA + J^T lambda + C^T nu||_inf
+with the QP's multipliers (lambda of S, nu of the limits); an iterate is converged when
+it and ||S||_inf are within their tolerances. A QP whose equality rows cannot be met
+within the limits is solved again with S as an elastic (penalised) term. A step is
+accepted on the l1 merit function I + rho ||S||_1, after a second-order correction if
+need be; if it is refused, the restoration step (the QP without the cost) is taken when
+it lowers ||S||_1, halved until it does.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import daqp
 import numpy as np
@@ -34,31 +37,12 @@ from airship_sim.control import SolveStatus
 from .config import SolverConfig
 from .problem import ProblemEvaluation
 
-__all__ = ["QPStep", "SQPSolver", "SolveResult", "damped_bfgs"]
+__all__ = ["QPStep", "SQPSolver", "SolveResult"]
 
 FloatArray = NDArray[np.float64]
 Constraints = tuple[FloatArray, FloatArray, FloatArray]
-
-
-def damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> FloatArray:
-    """Powell's damped BFGS update of b with step s and gradient change y; b stays
-    positive semi-definite. b itself when the step is too small to say anything."""
-    bs = b @ s
-    sbs = float(s @ bs)
-    ss = float(s @ s)
-    if ss < 1e-20:
-        return b
-    if sbs <= 1e-12 * ss:
-        b = b + 1e-8 * np.eye(s.size)
-        bs = b @ s
-        sbs = float(s @ bs)
-    sy = float(s @ y)
-    theta = 1.0 if sy >= 0.2 * sbs else 0.8 * sbs / (sbs - sy)
-    r = theta * y + (1.0 - theta) * bs
-    sr = float(s @ r)
-    if sr <= 1e-16:
-        return b
-    return b - np.outer(bs, bs) / sbs + np.outer(r, r) / sr
+#: ``evaluate(a, derivatives)``: the problem at A, with or without its Jacobians
+Evaluate = Callable[[FloatArray, bool], ProblemEvaluation]
 
 
 @dataclass
@@ -86,7 +70,8 @@ class SolveResult:
     evaluations: int
     constraint_norm: float
     optimality_norm: float
-    correction: FloatArray
+    #: the trust region's radius at the end (relative to the entries' scale)
+    radius: float = 1.0
 
 
 class SQPSolver:
@@ -129,109 +114,141 @@ class SQPSolver:
         lam = w * (s_vec + jac @ d)
         return QPStep(d, lam, np.asarray(info["lam"], dtype=float)[n:], False, int(flag))
 
-    def lagrangian_hessian(self, evaluate: Callable[[FloatArray], ProblemEvaluation],
-                           ev: ProblemEvaluation, scale: FloatArray, step: float = 1e-5
-                           ) -> tuple[FloatArray, int]:
-        """The Hessian of L = I + lambda^T S at ``ev`` by forward differences of its exact
-        gradient (lambda the least-squares multipliers), symmetrised, its eigenvalues
-        floored to 1e-6 of the largest; and the number of evaluations it took."""
-        jac, g = ev.constraint_jacobian, ev.cost_gradient
-        lam = -np.linalg.lstsq(jac.T, g, rcond=None)[0]
-        grad0 = g + jac.T @ lam
-        n = ev.a.size
-        hess = np.zeros((n, n))
-        for j in range(n):
-            da = np.zeros(n)
-            da[j] = step * scale[j]
-            ej = evaluate(ev.a + da)
-            if not ej.ok:
-                raise FloatingPointError(f"Hessian column {j}: {ej.message}")
-            hess[:, j] = (ej.cost_gradient + ej.constraint_jacobian.T @ lam - grad0) / da[j]
-        hess = 0.5 * (hess + hess.T)
-        w, v = np.linalg.eigh(hess)
-        floor = 1e-6 * max(float(np.max(np.abs(w))), 1e-12)
-        return (v * np.maximum(w, floor)) @ v.T, n
-
-    def solve(self, evaluate: Callable[[FloatArray], ProblemEvaluation], a0: FloatArray,
+    def solve(self, evaluate: Evaluate, a0: FloatArray,
               limits: Callable[[FloatArray], Constraints], metric: FloatArray,
-              correction: FloatArray, scale: FloatArray, *, max_iterations: int,
-              max_evaluations: int = 1000, feasibility: bool = False, radius: float = 1.0
-              ) -> SolveResult:
+              scale: FloatArray, *, max_iterations: int,
+              max_evaluations: int = 1000, feasibility: bool = False, radius: float = 1.0,
+              max_radius: float | None = None) -> SolveResult:
         """Iterate from A0 until converged, or ``max_iterations`` QP steps or
         ``max_evaluations`` propagations are spent (the cycle's budget, counted in
-        propagations so that the same inputs give the same program on any machine). ``metric``: the
-        proximal term's diagonal; ``correction``: the Hessian approximation of the
-        Lagrangian to start from (updated by damped BFGS and returned);
-        ``scale``: the size of each entry of A (the trust region's radius ``radius``
-        is relative to it: it halves on a rejected step, doubles on a full one, at most
-        its start). With ``feasibility`` the cost is left out: Newton steps of least
-        metric norm onto S(A) = 0 (a cold start's first phase)."""
-        cfg = self.config
-        r_max = radius
-        ev = evaluate(a0)
-        n_eval = 1
+        propagations so that the same inputs give the same program on any machine).
+        ``evaluate(a, derivatives)``: S, I and, with ``derivatives``, their Jacobians.
+        ``metric``: the proximal term's diagonal, added to the evaluation's Hessian
+        model; ``scale``: the size of each entry of A. The trust region
+        |d_j| <= radius scale_j starts at ``radius``, halves on a rejected trial and
+        doubles on an accepted full step, up to ``max_radius`` (default: ``radius``).
 
-        b = correction.copy()
+        Each iteration tries the SQP step on the l1 merit I + rho ||S||_1; if it is
+        refused, the restoration step (the QP without the cost: the step of least
+        H-norm onto the linearised S = 0), accepted when it lowers ||S||_1, halved until
+        it does or the budget ends. Trials are propagated without derivatives; an
+        accepted point gets them when the budget allows another iteration. With
+        ``feasibility`` the cost is left out altogether (a cold start's first phase)."""
+        cfg = self.config
+        r_max = radius if max_radius is None else max_radius
+        ev = evaluate(a0, True)
+        n_eval = 1
         status = SolveStatus.MAX_ITERATIONS
         s_norm = opt = math.inf
         it = 0
+        flown = ev
         while True:
             if not ev.ok:
                 status = SolveStatus.PROPAGATION_FAILED
                 break
-            hess = b + np.diag(metric)
+            model = ev.hessian if ev.hessian is not None else np.zeros((ev.a.size,) * 2)
+            hess = model + np.diag(metric)
             hess = 0.5 * (hess + hess.T)
             hess[np.diag_indices_from(hess)] += cfg.regularisation * max(
                 float(np.max(np.diag(hess))), 1.0)
             grad = np.zeros(ev.a.size) if feasibility else ev.cost_gradient
+            lim = limits(ev.a)
             try:
-                qp = self.qp_step(ev, hess, limits(ev.a), radius * scale, grad)
+                qp = self.qp_step(ev, hess, lim, radius * scale, grad)
             except np.linalg.LinAlgError:
                 status = SolveStatus.QP_INFEASIBLE
                 break
             s_norm = float(np.max(np.abs(ev.constraints)))
-            opt = float(np.max(np.abs(hess @ qp.step)))
+            opt = float(np.max(np.abs(ev.cost_gradient + ev.constraint_jacobian.T @ qp.lam
+                                      + lim[0].T @ qp.nu)))
             if s_norm <= cfg.constraint_tol and (feasibility or opt <= cfg.optimality_tol):
                 status = SolveStatus.CONVERGED
                 break
             if it >= max_iterations or n_eval >= max_evaluations:
                 status = SolveStatus.MAX_ITERATIONS if qp.exact else SolveStatus.QP_INFEASIBLE
                 break
-            c_w = 0.0 if feasibility else 1.0
-            rho = 2.0 * float(np.max(np.abs(qp.lam), initial=0.0)) + 1.0
-            merit0 = c_w * ev.cost + rho * float(np.sum(np.abs(ev.constraints)))
-            slope = c_w * float(ev.cost_gradient @ qp.step) - rho * float(
-                np.sum(np.abs(ev.constraints)))
-            alpha, trial = 1.0, ev
-            accepted = False
-            for _ in range(cfg.line_search_trials):
-                trial = evaluate(ev.a + alpha * qp.step)
-                n_eval += 1
-                if trial.ok:
-                    merit = c_w * trial.cost + rho * float(np.sum(np.abs(trial.constraints)))
-                    # a decrease below the propagations' noise (their relative tolerance)
-                    # cannot be tested: such a step is accepted if it does not grow S
-                    noise = 1e-7 * (1.0 + abs(merit0))
-                    small = -slope < noise and float(np.max(np.abs(trial.constraints))) \
-                        <= max(float(np.max(np.abs(ev.constraints))), cfg.constraint_tol)
-                    if small or merit <= merit0 + 1e-4 * alpha * min(slope, 0.0):
-                        accepted = True
-                        break
-                alpha *= 0.5
-                radius *= 0.5
-                if n_eval >= max_evaluations:
-                    break
             it += 1
-            if not accepted:
+            trial, _, full, used = self._trials(evaluate, ev, qp, hess, limits, radius,
+                                                   scale, feasibility,
+                                                   max_evaluations - n_eval)
+            n_eval += used
+            radius = min(2.0 * radius, r_max) if full else radius * 0.5 ** used
+            if trial is None:
                 status = SolveStatus.LINE_SEARCH_FAILED
                 break
-            if alpha == 1.0:
-                radius = min(2.0 * radius, r_max)
-            s = alpha * qp.step
-            lam_l = qp.lam
-            grad_new = trial.cost_gradient + trial.constraint_jacobian.T @ lam_l
-            grad_old = ev.cost_gradient + ev.constraint_jacobian.T @ lam_l
-            if not feasibility:
-                b = damped_bfgs(b, s, grad_new - grad_old)
-            ev = trial
-        return SolveResult(ev.a, ev, status, it, n_eval, s_norm, opt, b)
+            flown = trial
+            if n_eval >= max_evaluations:
+                s_norm = float(np.max(np.abs(trial.constraints)))
+                status = SolveStatus.MAX_ITERATIONS
+                break
+            new = evaluate(trial.a, True)
+            n_eval += 1
+            if not new.ok:      # the same propagation as the trial's: not expected
+                status = SolveStatus.PROPAGATION_FAILED
+                break
+            ev = flown = new
+        return SolveResult(flown.a, flown, status, it, n_eval, s_norm, opt, radius)
+
+    def _merit(self, ev: ProblemEvaluation, rho: float, cost_weight: float) -> float:
+        return cost_weight * ev.cost + rho * float(np.sum(np.abs(ev.constraints)))
+
+    def _trials(self, evaluate: Evaluate, ev: ProblemEvaluation, qp: QPStep,
+                hess: FloatArray, limits: Callable[[FloatArray], Constraints],
+                radius: float, scale: FloatArray, feasibility: bool, budget: int
+                ) -> tuple[ProblemEvaluation | None, FloatArray, bool, int]:
+        """The accepted trial (None if none was), its step, whether it was the full SQP
+        step, and the propagations spent (at most ``budget``)."""
+        cfg = self.config
+        c_w = 0.0 if feasibility else 1.0
+        rho = 2.0 * float(np.max(np.abs(qp.lam), initial=0.0)) + 1.0
+        merit0 = self._merit(ev, rho, c_w)
+        infeasibility0 = float(np.sum(np.abs(ev.constraints)))
+        slope = c_w * float(ev.cost_gradient @ qp.step) - rho * infeasibility0
+        used = 0
+        if budget <= 0:
+            return None, qp.step, False, used
+        trial = evaluate(ev.a + qp.step, False)
+        used += 1
+        if trial.ok:
+            merit = self._merit(trial, rho, c_w)
+            # a decrease below the propagations' noise (their relative tolerance) cannot
+            # be tested: such a step is accepted if it does not grow S
+            noise = 1e-7 * (1.0 + abs(merit0))
+            small = -slope < noise and float(np.max(np.abs(trial.constraints))) \
+                <= max(float(np.max(np.abs(ev.constraints))), cfg.constraint_tol)
+            if small or merit <= merit0 + 1e-4 * min(slope, 0.0):
+                return trial, qp.step, True, used
+            # the second-order correction: the step back onto the linearised S = 0 from
+            # the trial point, with the Jacobian at A (the curvature of S, Maratos)
+            if used < budget:
+                moved = replace(ev, a=ev.a + qp.step, constraints=trial.constraints)
+                try:
+                    soc = self.qp_step(moved, hess, limits(moved.a), radius * scale,
+                                       np.zeros(ev.a.size)).step
+                except np.linalg.LinAlgError:
+                    soc = None
+                if soc is not None:
+                    step = qp.step + soc
+                    corrected = evaluate(ev.a + step, False)
+                    used += 1
+                    if corrected.ok and self._merit(corrected, rho, c_w) \
+                            <= merit0 + 1e-4 * min(slope, 0.0):
+                        return corrected, step, True, used
+        # the restoration step, halved until ||S||_1 decreases
+        step = qp.step
+        if not feasibility and infeasibility0 > 0.0:
+            try:
+                step = self.qp_step(ev, hess, limits(ev.a), 0.5 * radius * scale,
+                                    np.zeros(ev.a.size)).step
+            except np.linalg.LinAlgError:
+                step = 0.5 * qp.step
+        else:
+            step = 0.5 * qp.step
+        while used < min(budget, cfg.line_search_trials):
+            trial = evaluate(ev.a + step, False)
+            used += 1
+            if trial.ok and float(np.sum(np.abs(trial.constraints))) \
+                    <= (1.0 - 1e-4) * infeasibility0:
+                return trial, step, False, used
+            step = 0.5 * step
+        return None, step, False, used
