@@ -59,11 +59,6 @@ EV_TERM = np.zeros(0, dtype=np.int64)
 KMAX_EXTRA = 0      # 1 when switches or events need the last order (of the nodes they use)
 
 
-#: a switching condition or event whose series stays within this bound over a step
-#: (sum of |c_k| h^k) is identically zero up to rounding: it has no crossing
-NULL_CONDITION = 1e-12
-
-
 @njit(cache=True)
 def _jet(c, order, sw, lock):  # pragma: no cover - replaced in kernels
     raise RuntimeError("the driver template is not a kernel")
@@ -178,19 +173,12 @@ def _bracket(c, row, order, h, sgn0, direction):
     margin far above the rounding of either sum), the series keeps the sign of
     c_0 on [0, h] and so does every sample's value as evaluated: when that is
     sgn0, the samples cannot find a crossing (the same answer, for an eighth of
-    the work: most conditions are far from zero on most steps).
-
-    A series whose every term is below ``NULL_CONDITION`` over the step (a condition
-    identically zero up to rounding, as a program held at the limit that clamps it) has
-    no crossing: its samples' signs are rounding noise, and a step cut at each of them
-    could not advance."""
+    the work: most conditions are far from zero on most steps)."""
     c0 = c[row, 0]
-    bound = abs(c[row, order])
-    for k in range(order - 1, 0, -1):
-        bound = bound * h + abs(c[row, k])
-    if abs(c0) + bound * h <= NULL_CONDITION:
-        return False, 0.0, 0.0
     if c0 * sgn0 > 0.0:
+        bound = abs(c[row, order])
+        for k in range(order - 1, 0, -1):
+            bound = bound * h + abs(c[row, k])
         if abs(c0) > 1.000001 * (bound * h):
             return False, 0.0, 0.0
     t1 = h * 1 / N_SAMPLES

@@ -8,6 +8,7 @@ or an out-of-range value is a ConfigError naming the file and the key.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -34,6 +35,9 @@ class ProgramConfig:
     elevator_free: bool = True
     #: the last segment, [last boundary, T], is kept at least this long [s]
     min_last_segment: float = quantity("s", gt=0.0, le=600.0, default=10.0)
+    #: on the last segment (hover and final descent) the side swivel stays at least this
+    #: far up [rad] (0 forward, pi/2 up): the thrust line keeps its vertical authority
+    final_swivel_min: float = quantity("rad", ge=0.0, le=3.2, default=math.radians(60.0))
 
     @property
     def degrees(self) -> tuple[int, int, int, int]:
@@ -51,9 +55,13 @@ class CostWeights:
     (d rear lever / dt)^2) [s^2]. State part of Phi, integrated spectrally (eq. 3) along
     the predicted path: ``pitch_rate`` q^2 [s^2/rad^2], ``pitch`` theta^2 [1/rad^2],
     ``sink`` (dh/dt)^2 [s^2/m^2], ``acceleration`` (du/dt^2 + dw/dt^2) [s^4/m^2],
-    ``clearance`` sum over the gear points of exp(-h_k / ``clearance_height``), h_k the
-    point's height above the field [m] (the ground as a smooth barrier along the path:
-    the terminal conditions put the gear on it only at T).
+    ``clearance`` sum over the gear points of 1 / (1 + exp(h_k / ``clearance_height``)),
+    h_k the point's height above the field [m] (the ground as a smooth, bounded barrier
+    along the path: the terminal conditions put the gear on it only at T), ``approach`` (dx_E/dt)^2
+    times the sum over the gear points of 1 / (1 + exp(h_k / ``approach_height``))
+    [s^2/m^2]
+    (ground speed near the ground, where a gust's push has the least room to be
+    corrected).
     ``schedule``: 1/2 w (T - T_s)^2 [1/s^2], T the free touchdown time, T_s the
     scenario's landing time.
     Terminal part G: ``terminal_pitch_rate`` q(T)^2 [s^2/rad^2]. ``proximal``: the
@@ -70,6 +78,8 @@ class CostWeights:
     acceleration: float = quantity("1", ge=0.0, default=100.0)
     clearance: float = quantity("1", ge=0.0, default=0.3)
     clearance_height: float = quantity("m", gt=0.0, default=1.5)
+    approach: float = quantity("1", ge=0.0, default=1.0)
+    approach_height: float = quantity("m", gt=0.0, default=5.0)
     schedule: float = quantity("1", ge=0.0, default=0.1)
     terminal_pitch_rate: float = quantity("1", ge=0.0, default=1000.0)
     proximal: float = quantity("1", ge=0.0, default=1e-4)
@@ -104,7 +114,7 @@ class SolverConfig:
     max_iterations: int = integer(ge=1, le=100, default=4)
     max_evaluations: int = integer(ge=1, le=100, default=3)
     #: SQP iterations of a cold start (the first cycle, a re-plan)
-    cold_max_iterations: int = integer(ge=1, le=1000, default=80)
+    cold_max_iterations: int = integer(ge=1, le=1000, default=300)
     line_search_trials: int = integer(ge=1, le=30, default=8)
     #: the trust region's largest radius, relative to each channel's range and to 10 s
     #: for T: in a tracking cycle, and in a cold start
@@ -125,8 +135,12 @@ class SupervisorConfig:
     freeze_time: float = quantity("s", ge=0.0, le=60.0, default=2.5)
     #: the planned touchdown passed by this long [s] without contact: plan afresh
     overrun_grace: float = quantity("s", ge=0.0, le=60.0, default=3.0)
-    #: a fresh plan's touchdown is at least this far ahead [s]
+    #: a fresh plan starts with its touchdown at least this far ahead [s]
     replan_horizon: float = quantity("s", gt=0.0, le=600.0, default=15.0)
+    #: a tracking cycle that ends with ||S||_inf (scaled rows) above this is lost ...
+    lost_constraint_norm: float = quantity("1", gt=0.0, default=1.0)
+    #: ... and this many lost cycles in a row start a fresh plan
+    replan_after: int = integer(ge=1, le=1000, default=5)
 
 
 @dataclass(frozen=True)

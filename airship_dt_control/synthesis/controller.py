@@ -60,7 +60,8 @@ class DTLandingController:
         self.limits = ChannelLimits(
             lower=(lim.side_swivel_min, lim.lever_min, -elevator, lim.lever_min),
             upper=(lim.side_swivel_max, lim.lever_max, elevator, lim.lever_max),
-            swivel_rate=_RATE_MARGIN * lim.swivel_rate)
+            swivel_rate=_RATE_MARGIN * lim.swivel_rate,
+            final_swivel_min=cfg.program.final_swivel_min)
         self._ranges = np.array([lim.side_swivel_max - lim.side_swivel_min,
                                  lim.lever_max - lim.lever_min, 2.0 * lim.elevator,
                                  lim.lever_max - lim.lever_min])
@@ -92,6 +93,7 @@ class DTLandingController:
         self.phase = Phase.COLD_START
         self.a: FloatArray | None = None
         self._radius = cfg.solver.trust_radius
+        self._lost_cycles = 0
         self._planned: float | None = None
         self.reports: list[CycleReport] = []
         self.last_report: CycleReport | None = None
@@ -191,14 +193,13 @@ class DTLandingController:
             t_land = t + self.config.supervisor.replan_horizon
             if self.a is not None:
                 values = self.layout.evaluate(self.a, t)
-        return self.layout.constant(values, t_land)
+        return self.layout.clip(self.layout.constant(values, t_land), self.limits)
 
     def _solve_cycle(self, t: float, x: FloatArray) -> CycleReport:
         cfg = self.config
         cold = self.phase in (Phase.COLD_START, Phase.REPLAN)
         a0 = self._cold_guess(t, x) if cold or self.a is None else self.a
-        t_min = max(t + (cfg.supervisor.replan_horizon if cold
-                         else cfg.supervisor.freeze_time),
+        t_min = max(t + cfg.supervisor.freeze_time,
                     self.layout.starts[-1] + cfg.program.min_last_segment)
         a0[self.layout.t_index] = max(a0[self.layout.t_index], t_min)
         t_max = float(self.scenario.max_time)
@@ -242,7 +243,9 @@ class DTLandingController:
             self._radius = res.radius if not cold else cfg.solver.trust_radius
             if self._planned is None and converged:
                 self._planned = float(res.a[self.layout.t_index])
-        self.phase = after_solve(self.phase, usable)
+        lost = not usable or res.constraint_norm > cfg.supervisor.lost_constraint_norm
+        self._lost_cycles = self._lost_cycles + 1 if lost and not cold else 0
+        self.phase = after_solve(self.phase, usable, self._lost_cycles, cfg.supervisor)
         mode = CycleMode.SOLVED if converged else (
             CycleMode.NOT_CONVERGED if usable else CycleMode.HOLD)
         t_land = float(res.a[self.layout.t_index])

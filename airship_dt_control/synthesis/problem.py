@@ -7,9 +7,10 @@ engine derives the spectrum U(k, A_i) of the Bernstein programs (eq. 10) from th
 expression, so the plan drives the real actuator dynamics (the rate-limited swivel
 servo, the engines' lag). The programs stay within the actuator limits by the
 constraints of the solver, so the model has no clamps of its commands: S and I are
-smooth in A where the programs meet their limits. One propagation from the current state x(t) to the touchdown
-time T, leg after leg at the segment boundaries, gives the terminal state (eq. 11) and,
-by forward-mode derivatives carried on the spectra, its exact Jacobian in A. At a
+smooth in A where the programs meet their limits. One propagation from the current
+state x(t) to the touchdown time T, leg after leg at the segment boundaries, gives
+the terminal state (eq. 11) and, by forward-mode derivatives carried on the spectra,
+its exact Jacobian in A. At a
 segment boundary the state is continuous and the seeds carry over; at a ballast drop
 by altitude (an event of the propagation whose time moves with A) the mass properties
 step and the seeds carry the move of the event, dx+/dA = dx-/dA - f+ dtau/dA (eq. 7).
@@ -52,7 +53,7 @@ N_TERMINAL = 5
 #: level_altitude that disarms the ballast-drop event [m] (far below the ground)
 NO_LEVEL = -1.0e4
 _STATE_WEIGHTS = ("w_pitch_rate", "w_pitch", "w_sink", "w_acceleration", "w_clearance",
-                  "inv_clearance_height")
+                  "inv_clearance_height", "w_approach", "inv_approach_height")
 _MODELS: dict[tuple[Any, ...], dt.Model] = {}
 
 
@@ -95,10 +96,13 @@ def synthesis_model(vehicle: VehicleConfig, degrees: tuple[int, int, int, int]) 
     def cost(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
         f = rhs(t, x, u, p)
         du, dw, hdot = f[0], f[1], -f[4]
-        ground = sum(dt.exp(-h * u.inv_clearance_height) for h in dyn.gear_heights(x, p))
+        heights = dyn.gear_heights(x, p)
+        ground = sum(1.0 / (1.0 + dt.exp(h * u.inv_clearance_height)) for h in heights)
+        near = sum(1.0 / (1.0 + dt.exp(h * u.inv_approach_height)) for h in heights)
+        speed = f[3]
         return [u.w_pitch_rate * x.q * x.q + u.w_pitch * x.theta * x.theta
                 + u.w_sink * hdot * hdot + u.w_acceleration * (du * du + dw * dw)
-                + u.w_clearance * ground]
+                + u.w_clearance * ground + u.w_approach * near * speed * speed]
 
     level = dt.Event("level", lambda t, x, u, p: -x.z_e - u.level_altitude,
                      direction=-1, terminal=True)
@@ -203,7 +207,8 @@ class LandingProblem:
         u[self._i["level_altitude"]] = level
         w = self.weights
         for n, v in zip(_STATE_WEIGHTS, (w.pitch_rate, w.pitch, w.sink, w.acceleration,
-                                         w.clearance, 1.0 / w.clearance_height),
+                                         w.clearance, 1.0 / w.clearance_height,
+                                         w.approach, 1.0 / w.approach_height),
                         strict=True):
             u[self._i[n]] = v
         return u
@@ -328,9 +333,10 @@ class LandingProblem:
                         ) -> FloatArray:
         """Rows r_k of the Gauss-Newton model of the state part of the running cost on
         one leg, sum_k r_k r_k^T ~ its Hessian in A: at each grid time t_k (from the
-        second) the derivatives in A of sqrt(w dt_k) q, theta, dh/dt and
-        sqrt(w_c dt_k) exp(-h_j / 2 h_c) for each gear point, and of sqrt(w_a dt_k)
-        du/dt, dw/dt by differences of the sensitivities between grid times.
+        second) the derivatives in A of sqrt(w dt_k) q, theta, dh/dt, of
+        sqrt(w_c dt_k / (1 + exp(h_j / h_c))) for each gear point, of the approach term's
+        square root, and of sqrt(w_a dt_k) du/dt, dw/dt by differences of the
+        sensitivities between grid times (the grid: ``hessian_spacing``).
         ``jacs`` (n, n_states, n_cols): dx(t_k)/dA."""
         w = self.weights
         ix = self._ix
@@ -347,12 +353,26 @@ class LandingProblem:
                 math.sqrt(w.sink) * root * (s[:, None] * j_u - c[:, None] * j_w
                                             + (u * c + ww * s)[:, None] * j_th)]
         if w.clearance > 0.0:
-            half = 0.5 / w.clearance_height
             for xk, zk in self._gear:
                 h = -x[:, ix["z_e"]] + xk * s - zk * c
                 dh = -j[:, ix["z_e"]] + (xk * c + zk * s)[:, None] * j_th
-                r = math.sqrt(w.clearance) * np.sqrt(dt_k) * np.exp(-h * half)
-                rows.append((-half * r)[:, None] * dh)
+                sigma = 1.0 / (1.0 + np.exp(np.minimum(h / w.clearance_height, 700.0)))
+                r = math.sqrt(w.clearance) * np.sqrt(dt_k * sigma)
+                rows.append((-(1.0 - sigma) * r / (2.0 * w.clearance_height))[:, None] * dh)
+        if w.approach > 0.0:
+            near = np.zeros(dt_k.size)
+            d_near = np.zeros((dt_k.size, j.shape[2]))
+            for xk, zk in self._gear:
+                h = -x[:, ix["z_e"]] + xk * s - zk * c
+                dh = -j[:, ix["z_e"]] + (xk * c + zk * s)[:, None] * j_th
+                e = 1.0 / (1.0 + np.exp(np.minimum(h / w.approach_height, 700.0)))
+                near += e
+                d_near -= (e * (1.0 - e) / w.approach_height)[:, None] * dh
+            v = u * c + ww * s
+            dv = c[:, None] * j_u + s[:, None] * j_w + (-u * s + ww * c)[:, None] * j_th
+            root_near = np.sqrt(near)
+            rows.append(math.sqrt(w.approach) * root * (root_near[:, None] * dv
+                        + (0.5 * v / root_near)[:, None] * d_near))
         if w.acceleration > 0.0:
             inv = (math.sqrt(w.acceleration) / np.sqrt(dt_k))[:, None]
             rows.append(inv * (j_u - jacs[:-1, ix["u"]]))

@@ -65,6 +65,8 @@ class ChannelLimits:
     lower: tuple[float, float, float, float]
     upper: tuple[float, float, float, float]
     swivel_rate: float
+    #: the side swivel's least value on the last segment [rad] (its lower limit if lower)
+    final_swivel_min: float = -math.inf
 
 
 @dataclass(frozen=True)
@@ -161,6 +163,20 @@ class ProgramLayout:
         a[self.t_index] = t_land
         return a
 
+    def clip(self, a: FloatArray, limits: ChannelLimits) -> FloatArray:
+        """A with every coefficient inside its box limits (the last segment's side
+        swivel at least ``final_swivel_min``)."""
+        out = a.copy()
+        final = self.n_segments - 1
+        for c in range(len(CHANNELS)):
+            for s in self.active:
+                low = limits.lower[c]
+                if c == 0 and s == final:
+                    low = max(low, limits.final_swivel_min)
+                idx = self.indices(s, c)
+                out[idx] = np.clip(out[idx], low, limits.upper[c])
+        return out
+
     # -- the control part of the cost (exact) ---------------------------------------
     def control_cost(self, a: FloatArray, weights: FloatArray, rate_weights: FloatArray
                      ) -> tuple[float, FloatArray, FloatArray]:
@@ -208,20 +224,25 @@ class ProgramLayout:
     def limit_constraints(self, a: FloatArray, limits: ChannelLimits, t_min: float,
                           t_max: float) -> tuple[FloatArray, FloatArray, FloatArray]:
         """Constraints lower <= C (A + delta) <= upper on a step delta, as (C, lower -
-        C A, upper - C A): box limits of every coefficient, the swivel's rate limit on
-        neighbouring coefficients, and t_min <= T <= t_max."""
+        C A, upper - C A): box limits of every coefficient (on the last segment the side
+        swivel at least ``final_swivel_min``, its first coefficient included), the
+        swivel's rate limit on neighbouring coefficients, and t_min <= T <= t_max."""
         n = self.size
         rows: list[FloatArray] = []
         lo: list[float] = []
         hi: list[float] = []
         i_t = self.t_index
+        final = self.n_segments - 1
         for c in range(len(CHANNELS)):
             for s in self.active:
-                for j in self.indices(s, c)[(0 if s == self.first else 1):]:
+                low = limits.lower[c]
+                if c == 0 and s == final:
+                    low = max(low, limits.final_swivel_min)
+                for j in self.indices(s, c)[(0 if s in (self.first, final) else 1):]:
                     r = np.zeros(n)
                     r[j] = 1.0
                     rows.append(r)
-                    lo.append(limits.lower[c])
+                    lo.append(low)
                     hi.append(limits.upper[c])
         t_land = float(a[i_t])
         d = self.degrees[0]
