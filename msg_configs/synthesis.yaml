@@ -35,7 +35,7 @@ touchdown:          # S(A) = 0 at the touchdown time T (eq. 12)
 solver:             # SQP with daqp QP subproblems (eqs. 12-13 with the actuator limits)
   planning_tol: {value: 1.0e-9, unit: "1", note: "tolerance of the planning propagations"}
   constraint_tol: {value: 1.0e-2, unit: "1", note: "||S||_inf of the scaled rows: 1 cm, 1 mm/s, 1e-4 rad"}
-  optimality_tol: {value: 1.0e-2, unit: "1", note: "||dL/dA||_inf [cost units]"}
+  optimality_tol: {value: 1.0e-3, unit: "1", note: "||dL/dA||_inf relative to max(1, ||dI/dA||_inf)"}
   max_iterations: 4
   max_evaluations: 3
   cold_max_iterations: 300

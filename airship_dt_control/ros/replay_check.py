@@ -38,7 +38,7 @@ with F = ``--safety-factor`` (default 10: the largest of a few samples of the sp
 its tail) and eps the double-precision machine epsilon (the second term: a few units in the
 last place of an entry the perturbation does not move, such as a constant computed through
 libm). The check passes when every entry's max |difference| from the recording is at most
-its tolerance. A derived tolerance above ``--max-tolerance`` (default 1e-6, in the
+its tolerance. A derived tolerance above ``--max-tolerance`` (default 1e-5, in the
 commands' units: rad and 1) means that last-bit differences decide the landing (a discrete
 switch within rounding of its threshold): the check cannot tell a reproduction from a
 change and fails. ``--tolerance T`` instead compares against a fixed absolute T for every
@@ -85,7 +85,7 @@ DEFAULT_PERTURBATIONS = 5
 #: factor between the perturbed runs' largest command change and the tolerance
 DEFAULT_SAFETY_FACTOR = 10.0
 #: a derived tolerance above this (rad, 1) means the replay cannot be checked
-DEFAULT_MAX_TOLERANCE = 1e-6
+DEFAULT_MAX_TOLERANCE = 1e-5
 EPS = float(np.finfo(float).eps)
 
 

@@ -107,8 +107,8 @@ class SolverConfig:
     planning_tol: float = quantity("1", gt=0.0, lt=1e-3, default=1e-9)
     #: ||S||_inf of the scaled rows at convergence
     constraint_tol: float = quantity("1", gt=0.0, default=1e-2)
-    #: ||dL/dA||_inf at convergence [cost units]
-    optimality_tol: float = quantity("1", gt=0.0, default=1e-2)
+    #: ||dL/dA||_inf at convergence, relative to max(1, ||dI/dA||_inf)
+    optimality_tol: float = quantity("1", gt=0.0, default=1e-3)
     #: SQP iterations of a tracking cycle, and its budget of propagations (the cycle's
     #: time budget, counted so that a replay gives the same commands on any machine)
     max_iterations: int = integer(ge=1, le=100, default=4)

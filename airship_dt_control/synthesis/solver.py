@@ -15,11 +15,15 @@ of S (lambda^T d2S/dA2) is left out, as in Gauss-Newton SQP.
 
 The KKT residual of an iterate is the stationarity ||dI/dA + J^T lambda + C^T nu||_inf
 with the QP's multipliers (lambda of S, nu of the limits); an iterate is converged when
-it and ||S||_inf are within their tolerances. A QP whose equality rows cannot be met
-within the limits is solved again with S as an elastic (penalised) term. A step is
+||S||_inf is within its tolerance and the KKT residual within its own relative to
+max(1, ||dI/dA||_inf) (the cost's gradient sets the scale of its stationarity: far below
+that relative size the propagations' own accuracy decides the steps). A QP whose
+equality rows cannot be met within the limits is solved again with S as an elastic
+(penalised) term. A step is
 accepted on the l1 merit function I + rho ||S||_1, after a second-order correction if
-need be; if it is refused, the restoration step (the QP without the cost) is taken when
-it lowers ||S||_1, halved until it does.
+need be; if it is refused and ||S|| is above its tolerance, the restoration step (the QP
+without the cost) is taken when it lowers ||S||_1, halved until it does. A step whose
+predicted merit decrease is below the propagations' accuracy is not taken.
 """
 
 from __future__ import annotations
@@ -161,11 +165,23 @@ class SQPSolver:
             s_norm = float(np.max(np.abs(ev.constraints)))
             opt = float(np.max(np.abs(ev.cost_gradient + ev.constraint_jacobian.T @ qp.lam
                                       + lim[0].T @ qp.nu)))
-            if s_norm <= cfg.constraint_tol and (feasibility or opt <= cfg.optimality_tol):
+            opt_tol = cfg.optimality_tol * max(1.0, float(np.max(np.abs(ev.cost_gradient))))
+            if s_norm <= cfg.constraint_tol and (feasibility or opt <= opt_tol):
                 status = SolveStatus.CONVERGED
                 break
             if it >= max_iterations or n_eval >= max_evaluations:
                 status = SolveStatus.MAX_ITERATIONS if qp.exact else SolveStatus.QP_INFEASIBLE
+                break
+            # a predicted decrease of the merit function below the propagations' accuracy
+            # (their relative tolerance, with a margin) cannot be tested: no step is taken
+            # (comparing merits that equal to rounding would let the last bits of the
+            # inputs decide the program)
+            rho = 2.0 * float(np.max(np.abs(qp.lam), initial=0.0)) + 1.0
+            c_w = 0.0 if feasibility else 1.0
+            slope = c_w * float(ev.cost_gradient @ qp.step) - rho * float(
+                np.sum(np.abs(ev.constraints)))
+            if -slope < 1e-7 * (1.0 + abs(self._merit(ev, rho, c_w))):
+                status = SolveStatus.MAX_ITERATIONS
                 break
             it += 1
             trial, _, full, used = self._trials(evaluate, ev, qp, hess, limits, radius,
@@ -173,9 +189,11 @@ class SQPSolver:
                                                    max_evaluations - n_eval)
             n_eval += used
             radius = min(2.0 * radius, r_max) if full else radius * 0.5 ** used
-            if trial is None:
+            if trial is None:       # refused: again from A in the smaller trust region
                 status = SolveStatus.LINE_SEARCH_FAILED
-                break
+                if n_eval >= max_evaluations or radius < 1e-6 * r_max:
+                    break
+                continue
             flown = trial
             if n_eval >= max_evaluations:
                 s_norm = float(np.max(np.abs(trial.constraints)))
@@ -211,12 +229,7 @@ class SQPSolver:
         used += 1
         if trial.ok:
             merit = self._merit(trial, rho, c_w)
-            # a decrease below the propagations' noise (their relative tolerance) cannot
-            # be tested: such a step is accepted if it does not grow S
-            noise = 1e-7 * (1.0 + abs(merit0))
-            small = -slope < noise and float(np.max(np.abs(trial.constraints))) \
-                <= max(float(np.max(np.abs(ev.constraints))), cfg.constraint_tol)
-            if small or merit <= merit0 + 1e-4 * min(slope, 0.0):
+            if merit <= merit0 + 1e-4 * min(slope, 0.0):
                 return trial, qp.step, True, used
             # the second-order correction: the step back onto the linearised S = 0 from
             # the trial point, with the Jacobian at A (the curvature of S, Maratos)
@@ -235,8 +248,10 @@ class SQPSolver:
                             <= merit0 + 1e-4 * min(slope, 0.0):
                         return corrected, step, True, used
         # the restoration step, halved until ||S||_1 decreases
+        if float(np.max(np.abs(ev.constraints))) <= cfg.constraint_tol:
+            return None, qp.step, False, used
         step = qp.step
-        if not feasibility and infeasibility0 > 0.0:
+        if not feasibility:
             try:
                 step = self.qp_step(ev, hess, limits(ev.a), 0.5 * radius * scale,
                                     np.zeros(ev.a.size)).step
