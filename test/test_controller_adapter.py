@@ -127,30 +127,7 @@ def test_a_path_that_cannot_be_predicted_does_not_fail_the_cycle() -> None:
     assert never.path_calls == 0
 
 
-def test_the_planned_landing_time_falls_back_to_the_first_report_then_the_scenario() -> None:
-    class NoPlannedTime:
-        """A controller without the planned_landing_time property (a report's
-        landing_time gives it, or the scenario's T)."""
-
-        def __init__(self, landing_time: float) -> None:
-            self.reports: list[CycleReport] = []
-            self.last_report: CycleReport | None = None
-            self.landing_time = landing_time
-
-        def __call__(self, t: float, state: Any, info: ControlInfo) -> Command:
-            self.last_report = CycleReport(time=t, mode=CycleMode.SOLVED,
-                                           landing_time=self.landing_time + t)
-            self.reports.append(self.last_report)
-            return Command()
-
-        def predicted_path(self, t: float, state: Any) -> np.ndarray:
-            return np.zeros((0, 3))
-
-    adapter = ControllerAdapter(NoPlannedTime(150.0), path_every=0)
-    assert adapter(0.0, X0, _info()).values["landing_time_planned"] == 150.0
-    assert adapter(1.0, X0, _info(1.0)).values["landing_time_planned"] == 150.0  # the first
-    adapter = ControllerAdapter(NoPlannedTime(math.nan), path_every=0)
-    assert adapter(0.0, X0, _info()).values["landing_time_planned"] == SC.landing.landing_time
+def test_a_planned_landing_time_that_is_not_finite_falls_back_to_the_scenario() -> None:
     nan_plan = ControllerAdapter(Planner(planned=math.nan), path_every=0)
     assert nan_plan(0.0, X0, _info()).values["landing_time_planned"] == \
         SC.landing.landing_time

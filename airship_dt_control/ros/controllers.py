@@ -139,7 +139,6 @@ class ControllerAdapter:
         self.path_every = max(int(path_every), 0)
         self.cycles = 0
         self._last_report: Any = None
-        self._first_landing_time = math.nan
 
     def __call__(self, t: float, state: Any, info: ControlInfo) -> CycleResult:
         c = self.controller
@@ -151,15 +150,8 @@ class ControllerAdapter:
         report = c.last_report
         fresh = report is not None and report is not self._last_report
         self._last_report = report
-        values: dict[str, Any]
-        if fresh:
-            values = _report_values(report)
-            landing = values.get("landing_time")
-            if math.isnan(self._first_landing_time) and isinstance(landing, float) \
-                    and math.isfinite(landing):
-                self._first_landing_time = landing
-        else:
-            values = {"mode": CycleMode.PROGRAM.value}
+        values: dict[str, Any] = (_report_values(report) if fresh
+                                  else {"mode": CycleMode.PROGRAM.value})
         mode = str(values.get("mode", CycleMode.OK.value))
         values["mode"] = mode
         values["landing_time_planned"] = self.planned_landing_time(info)
@@ -178,10 +170,7 @@ class ControllerAdapter:
 
     def planned_landing_time(self, info: ControlInfo) -> float:
         """The controller's ``planned_landing_time`` [s] (the contract's property); the
-        scenario's landing time T when it gives none (not finite)."""
-        # The DT controller that the factory builds until the rewritten synthesis lands has
-        # no planned_landing_time: the landing_time of its first cycle report stands in.
-        fallback = self._first_landing_time
-        planned = float(getattr(self.controller, "planned_landing_time", fallback))
+        scenario's landing time T when it is not finite."""
+        planned = float(self.controller.planned_landing_time)
         return planned if math.isfinite(planned) else float(
             info.scenario.landing.landing_time)
