@@ -40,20 +40,29 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 
 from airship_sim.atmosphere import STANDARD_GRAVITY, isa_density
-from airship_sim.config import load_dataclass, quantity
-from airship_sim.control import Command, ControlInfo, CycleMode
+from airship_sim.control import Command, ControlInfo
 from airship_sim.dynamics import STATE_NAMES
 from airship_sim.propulsion import fit_thrust_polynomial, polynomial
 from airship_sim.scenario import Scenario
 from airship_sim.vehicle import MassProperties, added_masses
+
+from .baseline_config import (
+    AllocationConfig,
+    AxisLoopConfig,
+    BaselineConfig,
+    PitchLoopConfig,
+    ReferenceConfig,
+    VerticalLoopConfig,
+    default_baseline_config_path,
+    load_baseline_config,
+)
+from .baseline_reference import ReferencePath
 
 __all__ = [
     "AllocationConfig",
@@ -73,236 +82,6 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 _I = {name: i for i, name in enumerate(STATE_NAMES)}
 _PI = math.pi
-
-
-# --- configuration ------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class ReferenceConfig:
-    """Reference path: hover_lead_time [s] (the along-track reference is at rest over the
-    target this long before the final descent); hover_clearance [m] of the lowest gear point
-    when the final descent starts; final_descent_rate [m/s] (> 0, down); pitch [rad] set;
-    path_pitch_gain [1] times the reference flight-path angle through the air is added to
-    it (nose down on the descent keeps the angle of attack, and so the hull's Munk moment
-    and lift, small), faded out below the ground speed path_pitch_speed [m/s], at most
-    max_path_pitch [rad]; braking_force [N]: the along-track reference asks at most this
-    braking force beyond the hull drag at the reference speed (in the mean wind), else it
-    is stretched in time (:meth:`ReferencePath.plan`)."""
-
-    hover_lead_time: float = quantity("s", ge=0.0, le=600.0)
-    hover_clearance: float = quantity("m", gt=0.0, le=100.0)
-    final_descent_rate: float = quantity("m/s", gt=0.0, le=2.0)
-    pitch: float = quantity("rad", ge=-_PI / 18, le=_PI / 18)
-    path_pitch_gain: float = quantity("1", ge=0.0, le=2.0)
-    path_pitch_speed: float = quantity("m/s", gt=0.0, le=30.0)
-    max_path_pitch: float = quantity("rad", ge=0.0, le=_PI / 9)
-    braking_force: float = quantity("N", ge=0.0, le=1e4)
-
-
-@dataclass(frozen=True)
-class AxisLoopConfig:
-    """One translational loop: natural_frequency [rad/s], damping [1], integral_time [s]
-    (0: none), integral_limit [m/s] (clamp of the integral's velocity share),
-    max_speed_correction [m/s] (clamp of the position loop's velocity correction);
-    max_force [N]: the largest engine force the loop asks for (along track: +-; vertical:
-    up, with :attr:`VerticalLoopConfig.min_force` [N] the most downward)."""
-
-    natural_frequency: float = quantity("rad/s", gt=0.0, le=5.0)
-    damping: float = quantity("1", gt=0.0, le=5.0)
-    integral_time: float = quantity("s", ge=0.0, le=1000.0)
-    integral_limit: float = quantity("m/s", ge=0.0, le=10.0)
-    max_speed_correction: float = quantity("m/s", gt=0.0, le=20.0)
-    max_force: float = quantity("N", gt=0.0, le=1e5)
-
-    @property
-    def velocity_gain(self) -> float:
-        """k_v = 2 zeta omega [1/s]."""
-        return 2.0 * self.damping * self.natural_frequency
-
-    @property
-    def position_gain(self) -> float:
-        """k_p = omega / (2 zeta) [1/s]."""
-        return self.natural_frequency / (2.0 * self.damping)
-
-
-@dataclass(frozen=True)
-class VerticalLoopConfig(AxisLoopConfig):
-    """The vertical loop (:class:`AxisLoopConfig`) plus flare_rate [1/s, given in rad/s]:
-    the sink is limited to final_descent_rate + flare_rate * (lowest gear height)."""
-
-    flare_rate: float = quantity("rad/s", gt=0.0, le=5.0)
-    min_force: float = quantity("N", ge=-1e5, le=0.0)
-
-
-@dataclass(frozen=True)
-class PitchLoopConfig:
-    """Pitch loop: natural_frequency [rad/s], damping [1], integral_time [s] (0: none),
-    integral_limit [rad] (clamp of the integral as a pitch error)."""
-
-    natural_frequency: float = quantity("rad/s", gt=0.0, le=5.0)
-    damping: float = quantity("1", gt=0.0, le=5.0)
-    integral_time: float = quantity("s", ge=0.0, le=1000.0)
-    integral_limit: float = quantity("rad", ge=0.0, le=_PI / 6)
-
-
-@dataclass(frozen=True)
-class AllocationConfig:
-    """Allocation: rear_swivel [rad] held; min_rear_lever_arm [m]; min_side_force [N]: the
-    side pair's thrust vector changes between forward and reversed thrust (whichever the
-    swivel range reaches better, with branch_hysteresis [rad]) only for a wanted force
-    above this;
-    margins [1] on the swivel rate, lever and elevator ranges; swivel_range_margin [rad]
-    kept from both ends of the swivel ranges; force_weight_horizontal [1]
-    (weight of along-track force error against vertical when the vector cannot give both);
-    air_data_time_constant [s] of the wind low-pass (0: raw); gust_feedforward [1]: share
-    of the force (rho V + A11, A33) a_g with which the air's acceleration a_g carries the
-    ship that the engines cancel (from the low-passed rate of the measured wind);
-    swivel_filter_time_constant [s]: the swivel target follows the side pair's wanted
-    force low-passed with it (0: raw), the lever takes the fast part."""
-
-    rear_swivel: float = quantity("rad", ge=0.0, le=_PI)
-    min_rear_lever_arm: float = quantity("m", gt=0.0, le=100.0)
-    min_side_force: float = quantity("N", ge=0.0, le=1e4)
-    branch_hysteresis: float = quantity("rad", ge=0.0, le=_PI / 2)
-    swivel_rate_margin: float = quantity("1", gt=0.0, le=1.0)
-    swivel_range_margin: float = quantity("rad", ge=0.0, le=_PI / 18)
-    lever_margin: float = quantity("1", gt=0.0, le=1.0)
-    elevator_margin: float = quantity("1", gt=0.0, le=1.0)
-    force_weight_horizontal: float = quantity("1", gt=0.0, le=10.0)
-    air_data_time_constant: float = quantity("s", ge=0.0, le=60.0)
-    gust_feedforward: float = quantity("1", ge=0.0, le=2.0)
-    swivel_filter_time_constant: float = quantity("s", ge=0.0, le=60.0)
-
-
-@dataclass(frozen=True)
-class BaselineConfig:
-    """The whole ``msg_configs/baseline.yaml`` (SI)."""
-
-    reference: ReferenceConfig
-    along_track: AxisLoopConfig
-    vertical: VerticalLoopConfig
-    pitch: PitchLoopConfig
-    allocation: AllocationConfig
-
-
-def default_baseline_config_path() -> Path:
-    """``msg_configs/baseline.yaml`` beside the packages (source tree layout)."""
-    return Path(__file__).resolve().parents[2] / "msg_configs" / "baseline.yaml"
-
-
-def load_baseline_config(path: str | Path | None = None) -> BaselineConfig:
-    """Load and check the baseline's YAML (default :func:`default_baseline_config_path`);
-    :class:`airship_sim.errors.ConfigError` naming the file and key on any mistake."""
-    return load_dataclass(BaselineConfig, path if path is not None
-                          else default_baseline_config_path())
-
-
-# --- reference path -----------------------------------------------------------------------
-
-
-def _quintic(p0: float, v0: float, a0: float, p1: float, v1: float, a1: float,
-             duration: float) -> tuple[float, ...]:
-    """Coefficients c0..c5 (SI, in powers of time from the start) of the quintic with the
-    given position, velocity and acceleration at 0 and at ``duration`` [s]."""
-    T = duration
-    m = np.array([[T ** 3, T ** 4, T ** 5],
-                  [3 * T ** 2, 4 * T ** 3, 5 * T ** 4],
-                  [6 * T, 12 * T ** 2, 20 * T ** 3]])
-    rhs = np.array([p1 - (p0 + v0 * T + 0.5 * a0 * T * T),
-                    v1 - (v0 + a0 * T),
-                    a1 - a0])
-    c3, c4, c5 = np.linalg.solve(m, rhs)
-    return (p0, v0, 0.5 * a0, float(c3), float(c4), float(c5))
-
-
-def _eval_poly(c: tuple[float, ...], t: float) -> tuple[float, float, float]:
-    """(value, first, second derivative) of sum c_k t^k."""
-    p = 0.0
-    for ck in reversed(c):
-        p = p * t + ck
-    v = sum(k * c[k] * t ** (k - 1) for k in range(1, len(c)))
-    a = sum(k * (k - 1) * c[k] * t ** (k - 2) for k in range(2, len(c)))
-    return p, v, a
-
-
-@dataclass(frozen=True)
-class ReferencePath:
-    """The reference of the glide-path tracker (earth axes, SI; see the module docstring).
-
-    x_target [m]; t_along [s] when the along-track quintic reaches the target; t_final [s]
-    when the altitude quintic reaches the hover height h_final [m] (CV altitude) with the
-    sink rate final_descent_rate [m/s]; the quintics' coefficients in powers of t [s].
-    """
-
-    x_target: float
-    t_along: float
-    t_final: float
-    h_final: float
-    final_descent_rate: float
-    along: tuple[float, ...]
-    altitude: tuple[float, ...]
-
-    @classmethod
-    def plan(cls, x0: float, v0: float, h0: float, vz0: float, x_target: float,
-             landing_time: float, gear_depth: float, cfg: ReferenceConfig,
-             max_deceleration: Callable[[float], float] | None = None) -> ReferencePath:
-        """The path from the start (x0 [m], ground speed v0 [m/s], altitude h0 [m], vertical
-        speed vz0 [m/s] up) to the hover over x_target [m] and the final descent that
-        touches down near landing_time [s]; gear_depth [m]: lowest gear point below the CV
-        at level attitude.
-
-        ``max_deceleration(v)`` [m/s^2] at ground speed v [m/s]: what the ship can brake;
-        when the along-track quintic would ask for more (or run backwards), its duration is
-        stretched in 1 s steps until it does not, and the descent (and the touchdown) come
-        later than landing_time by as much. ValueError when the times leave no room."""
-        vf = cfg.final_descent_rate
-        h_final = gear_depth + cfg.hover_clearance
-        t_final = landing_time - cfg.hover_clearance / vf
-        t_along = t_final - cfg.hover_lead_time
-        if t_along <= 1.0:
-            raise ValueError(f"the landing time {landing_time:g} s leaves no time for the "
-                             f"approach (hover clearance {cfg.hover_clearance:g} m at "
-                             f"{vf:g} m/s and lead {cfg.hover_lead_time:g} s)")
-        along = _quintic(x0, v0, 0.0, x_target, 0.0, 0.0, t_along)
-        if max_deceleration is not None:
-            for _ in range(3600):
-                ts = np.linspace(0.0, t_along, 200)
-                pva = np.array([_eval_poly(along, tk) for tk in ts])
-                ok = (np.all(pva[:, 1] >= -0.05)
-                      and all(-a <= max_deceleration(v) for _, v, a in pva))
-                if ok:
-                    break
-                t_along += 1.0
-                along = _quintic(x0, v0, 0.0, x_target, 0.0, 0.0, t_along)
-            t_final = t_along + cfg.hover_lead_time
-        if h0 < h_final:
-            # already below the hover height: descend straight at the final rate
-            t_final = 1e-6
-            h_final = h0
-        alt = (_quintic(h0, vz0, 0.0, h_final, -vf, 0.0, t_final) if t_final > 1e-3
-               else (h0, -vf, 0.0, 0.0, 0.0, 0.0))
-        return cls(x_target, t_along, t_final, h_final, vf, along, alt)
-
-    def along_track(self, t: float) -> tuple[float, float, float]:
-        """(x_ref [m], v_ref [m/s], a_ref [m/s^2]) at t [s]."""
-        if t >= self.t_along:
-            return self.x_target, 0.0, 0.0
-        return _eval_poly(self.along, max(t, 0.0))
-
-    def vertical(self, t: float) -> tuple[float, float, float]:
-        """(h_ref [m], vertical speed [m/s, up], vertical acceleration [m/s^2, up]) at t."""
-        if t >= self.t_final:
-            return self.h_final - self.final_descent_rate * (t - self.t_final), \
-                -self.final_descent_rate, 0.0
-        return _eval_poly(self.altitude, max(t, 0.0))
-
-    def phase(self, t: float) -> str:
-        """``APPROACH`` (both quintics), ``HOVER`` (over the target, altitude quintic) or
-        ``FINAL_DESCENT``."""
-        if t >= self.t_final:
-            return CycleMode.FINAL_DESCENT
-        return CycleMode.HOVER if t >= self.t_along else CycleMode.APPROACH
 
 
 # --- the controller -----------------------------------------------------------------------

@@ -1,7 +1,7 @@
 """The landing problem of one control cycle: S(A) (eq. 12), I(A) (eq. 6) and their
 exact derivatives, from the current state.
 
-Spectral model (eq. 9). The synthesis model is the airship model (eq. 4) with the
+Spectral model (eq. 9). The synthesis model (:mod:`.model`) is the airship model (eq. 4) with the
 programs of :mod:`.program` in place of its command inputs: on each segment the
 engine derives the spectrum U(k, A_i) of the Bernstein programs (eq. 10) from the same
 expression, so the plan drives the real actuator dynamics (the rate-limited swivel
@@ -32,9 +32,7 @@ G = 1/2 w_q q(T)^2 + 1/2 w_T (T - T_s)^2, T_s the scenario's landing time.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -44,74 +42,15 @@ from airship_sim import dynamics as dyn
 from airship_sim.vehicle import VehicleConfig
 
 from .config import CostWeights, TouchdownConfig
-from .program import CHANNELS, ProgramLayout, de_casteljau
+from .model import STATE_WEIGHTS, coefficient_names, synthesis_model
+from .program import ProgramLayout
 
-__all__ = ["LandingProblem", "PlanSetting", "ProblemEvaluation", "synthesis_model"]
+__all__ = ["LandingProblem", "PlanSetting", "ProblemEvaluation"]
 
 FloatArray = NDArray[np.float64]
 N_TERMINAL = 5
 #: level_altitude that disarms the ballast-drop event [m] (far below the ground)
 NO_LEVEL = -1.0e4
-_STATE_WEIGHTS = ("w_pitch_rate", "w_pitch", "w_sink", "w_acceleration", "w_clearance",
-                  "inv_clearance_height", "w_approach", "inv_approach_height")
-_MODELS: dict[tuple[Any, ...], dt.Model] = {}
-
-
-def coefficient_names(degrees: Sequence[int]) -> tuple[str, ...]:
-    return tuple(f"b_{c}_{j}" for c, d in zip(CHANNELS, degrees, strict=True)
-                 for j in range(d + 1))
-
-
-def synthesis_model(vehicle: VehicleConfig, degrees: tuple[int, int, int, int]) -> dt.Model:
-    """The airship model driven by one segment's Bernstein programs, with the state part
-    of the running cost as its quadrature. Inputs: the segment's start [s] and inverse
-    length [1/s], its coefficients (:func:`coefficient_names`), the rear swivel [rad],
-    the plan's wind (earth axes) [m/s], the ballast-drop altitude [m] and the weights."""
-    base = dyn.build_airship_model(vehicle, touchdown_event=False, command_limits=False)
-    key = (base.param_names, degrees)
-    if key in _MODELS:
-        return _MODELS[key]
-    names = coefficient_names(degrees)
-    inputs = ("seg_start", "inv_len", *names, "mu_rear_cmd", "ug0", "wg0", "level_altitude",
-              *_STATE_WEIGHTS)
-    base_inputs = base.input_names
-    groups: list[list[str]] = []
-    k = 0
-    for d in degrees:
-        groups.append(list(names[k:k + d + 1]))
-        k += d + 1
-
-    def commands(t: Any, u: dt.Vars) -> dict[str, Any]:
-        tau = (t - u.seg_start) * u.inv_len
-        mu, lever, elevator, rear = (de_casteljau([u[n] for n in g], tau) for g in groups)
-        return {"mu_side_cmd": mu, "lever_side_cmd": lever, "elevator": elevator,
-                "mu_rear_cmd": u.mu_rear_cmd, "lever_rear_cmd": rear,
-                "ug0": u.ug0, "wg0": u.wg0}
-
-    def rhs(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
-        cmd = commands(t, u)
-        ub = dt.Vars(base_inputs, [cmd.get(n, 0.0) for n in base_inputs])
-        return base.rhs(t, x, ub, p)
-
-    def cost(t: Any, x: dt.Vars, u: dt.Vars, p: dt.Vars) -> Sequence[Any]:
-        f = rhs(t, x, u, p)
-        du, dw, hdot = f[0], f[1], -f[4]
-        heights = dyn.gear_heights(x, p)
-        ground = sum(1.0 / (1.0 + dt.exp(h * u.inv_clearance_height)) for h in heights)
-        near = sum(1.0 / (1.0 + dt.exp(h * u.inv_approach_height)) for h in heights)
-        speed = f[3]
-        return [u.w_pitch_rate * x.q * x.q + u.w_pitch * x.theta * x.theta
-                + u.w_sink * hdot * hdot + u.w_acceleration * (du * du + dw * dw)
-                + u.w_clearance * ground + u.w_approach * near * speed * speed]
-
-    level = dt.Event("level", lambda t, x, u, p: -x.z_e - u.level_altitude,
-                     direction=-1, terminal=True)
-    model = dt.Model(rhs, base.state_names, inputs, base.param_names, cost=cost,
-                     events=(level,), name="airship_landing_segments")
-    _MODELS[key] = model
-    return model
-
-
 @dataclass(frozen=True)
 class PlanSetting:
     """What the plan takes besides A and the state: the plan's wind (earth axes) [m/s],
@@ -206,7 +145,7 @@ class LandingProblem:
         u[self._i["ug0"]], u[self._i["wg0"]] = setting.wind_u, setting.wind_w
         u[self._i["level_altitude"]] = level
         w = self.weights
-        for n, v in zip(_STATE_WEIGHTS, (w.pitch_rate, w.pitch, w.sink, w.acceleration,
+        for n, v in zip(STATE_WEIGHTS, (w.pitch_rate, w.pitch, w.sink, w.acceleration,
                                          w.clearance, 1.0 / w.clearance_height,
                                          w.approach, 1.0 / w.approach_height),
                         strict=True):
