@@ -239,7 +239,9 @@ class DTLandingController:
         converged = res.status is SolveStatus.CONVERGED
         usable = res.evaluation.ok
         if usable:
-            self.a = res.a
+            # the QP keeps the box limits to its own tolerance (about 1e-8): the program's
+            # coefficients are put exactly inside them
+            self.a = self.layout.clip(res.a, self.limits)
             self._radius = res.radius if not cold else cfg.solver.trust_radius
             if self._planned is None and converged:
                 self._planned = float(res.a[self.layout.t_index])
