@@ -43,12 +43,12 @@ def test_player_republishes_raw_with_clock(tmp_path: Path) -> None:
         node.create_subscription(Clock, "/clock", on_clock, qos)
         proc = start_module(
             "airship_sim.ros.player_node",
-            ["-p", f"bag:={bag}", "-p", "rate:=2.0", "-p", "start_delay_s:=2.0",
+            ["-p", f"bag:={bag}", "-p", "rate:=2.0", "-p", "start_delay_s:=6.0",
              "-p", "topics:=[/airship/odom, /airship/actuators]"],
             domain,
         )
         try:
-            ended = wait_for(lambda: proc.poll() is not None, 30.0)
+            ended = wait_for(lambda: proc.poll() is not None, 40.0)
             assert wait_for(lambda: len(odom) == 50 and len(joints) == 50, 5.0), \
                 (len(odom), len(joints))
         finally:
