@@ -167,15 +167,19 @@ class ProgramLayout:
         """A with every coefficient inside its box limits (the last segment's side
         swivel at least ``final_swivel_min``)."""
         out = a.copy()
-        final = self.n_segments - 1
         for c in range(len(CHANNELS)):
             for s in self.active:
-                low = limits.lower[c]
-                if c == 0 and s == final:
-                    low = max(low, limits.final_swivel_min)
                 idx = self.indices(s, c)
-                out[idx] = np.clip(out[idx], low, limits.upper[c])
+                out[idx] = np.clip(out[idx], self._lower(s, c, limits), limits.upper[c])
         return out
+
+    def _lower(self, segment: int, channel: int, limits: ChannelLimits) -> float:
+        """The lower limit of a channel's coefficients on a segment (the side swivel's
+        on the last segment at least ``final_swivel_min``)."""
+        low = limits.lower[channel]
+        if channel == 0 and segment == self.n_segments - 1:
+            low = max(low, limits.final_swivel_min)
+        return low
 
     # -- the control part of the cost (exact) ---------------------------------------
     def control_cost(self, a: FloatArray, weights: FloatArray, rate_weights: FloatArray
@@ -235,9 +239,7 @@ class ProgramLayout:
         final = self.n_segments - 1
         for c in range(len(CHANNELS)):
             for s in self.active:
-                low = limits.lower[c]
-                if c == 0 and s == final:
-                    low = max(low, limits.final_swivel_min)
+                low = self._lower(s, c, limits)
                 for j in self.indices(s, c)[(0 if s in (self.first, final) else 1):]:
                     r = np.zeros(n)
                     r[j] = 1.0
